@@ -1,0 +1,62 @@
+cmake_minimum_required(VERSION 3.20)
+project(xquad VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+
+# Debian's BulletConfig-float64.cmake is broken; pkg-config carries BT_USE_DOUBLE_PRECISION
+# together with the -float64 libraries, so the two can never be mixed.
+pkg_check_modules(BULLET64 REQUIRED IMPORTED_TARGET bullet-float64)
+add_library(bullet_float64 INTERFACE)
+target_link_libraries(bullet_float64 INTERFACE PkgConfig::BULLET64)
+
+set(XQUAD_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+configure_file(src/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/xquad/version.h @ONLY)
+
+# Core library: model, plant, control, scenario, simulation, metrics, io. No CLI here.
+add_library(xquad_core
+  src/model/airframe.cpp
+  src/model/mixer.cpp
+  src/model/attitude.cpp
+  src/plant/rotor_wrench.cpp
+  src/plant/bullet_plant.cpp
+  src/plant/make_plant.cpp
+  src/control/pd.cpp
+  src/disturbance/disturbance.cpp
+  src/scenario/scenario.cpp
+  src/scenario/yaml_tree.cpp
+  src/sim/simulation.cpp
+  src/metrics/metrics.cpp
+  src/io/csv.cpp
+  src/io/output_dir.cpp
+  src/io/summary.cpp
+  src/cli/run_command.cpp
+)
+target_include_directories(xquad_core PUBLIC src ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_compile_definitions(xquad_core PRIVATE XQUAD_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
+target_compile_options(xquad_core PRIVATE ${XQUAD_WARNINGS})
+target_link_libraries(xquad_core
+  PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt
+  PRIVATE bullet_float64)
+
+add_executable(xquad src/cli/main.cpp)
+target_compile_options(xquad PRIVATE ${XQUAD_WARNINGS})
+target_link_libraries(xquad PRIVATE xquad_core CLI11::CLI11)
+
+option(XQUAD_BUILD_TESTS "Build the GoogleTest suite" ON)
+if(XQUAD_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

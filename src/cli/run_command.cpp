@@ -1,0 +1,47 @@
+#include "cli/run_command.h"
+
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "io/csv.h"
+#include "io/output_dir.h"
+#include "io/summary.h"
+#include "scenario/scenario.h"
+#include "sim/simulation.h"
+
+namespace xquad {
+
+int RunCommand(const RunOptions& opt, const std::atomic<int>* stop) {
+  std::vector<Override> overrides;
+  if (!opt.plant.empty()) overrides.push_back({"physics.plant", opt.plant});
+  for (const std::string& text : opt.sets) overrides.push_back(ParseOverride(text));
+  const Scenario scenario = LoadScenario(opt.scenario_path, overrides);
+  const std::string out_dir =
+      opt.out_dir.empty() ? (std::filesystem::path("results") / scenario.name).string() : opt.out_dir;
+
+  OutputDir out(out_dir);
+  CsvWriter csv(out.Staged("timeseries.csv"));
+  const RunResult result = Simulate(scenario, &csv, stop);
+  csv.Close();
+  WriteJsonFile(out.Staged("summary.json"), SummaryJson(scenario, result));
+  out.Commit();
+
+  if (!opt.quiet) {
+    std::fprintf(stderr, "%s: %lld steps in %.3f s -> %s (roll max %.4g rad, rms %.4g rad)\n",
+                 RunStatusName(result.status), result.steps, result.wall_time_s, out_dir.c_str(),
+                 result.roll.max_abs_error_rad, result.roll.rms_error_rad);
+  }
+  switch (result.status) {
+    case RunStatus::kOk: return kExitOk;
+    case RunStatus::kDiverged:
+      std::fprintf(stderr, "error: %s\n", result.message.c_str());
+      return kExitDiverged;
+    case RunStatus::kInterrupted: return 128 + (stop != nullptr ? stop->load() : SIGINT);
+  }
+  return kExitOk;
+}
+
+}  // namespace xquad

@@ -1,0 +1,25 @@
+#pragma once
+// `xquad run`: one scenario, headless, to timeseries.csv and summary.json.
+
+#include <atomic>
+#include <string>
+#include <vector>
+
+namespace xquad {
+
+/// Exit codes of every command (SPEC §8).
+enum ExitCode : int { kExitOk = 0, kExitCheckFailed = 1, kExitBadInput = 2, kExitDiverged = 3 };
+
+struct RunOptions {
+  std::string scenario_path;       ///< empty: the embedded default
+  std::string out_dir;             ///< empty: results/<scenario name>
+  std::string plant;               ///< empty: the scenario's physics.plant
+  std::vector<std::string> sets;   ///< "key.path=value" overrides, in order
+  bool quiet = false;
+};
+
+/// Runs one scenario and writes its results; returns the exit code. Throws InputError on bad input,
+/// before anything is written. `stop` holds the number of a caught signal, or 0.
+int RunCommand(const RunOptions& opt, const std::atomic<int>* stop);
+
+}  // namespace xquad

@@ -1,0 +1,24 @@
+#include "control/pd.h"
+
+#include <cmath>
+
+namespace xquad {
+
+Eigen::Vector3d PdTorque(const PdGains& g, const Measurement& m, const Reference& r) {
+  const double e_roll = r.attitude.roll_rad - m.attitude.roll_rad;
+  const double e_pitch = r.attitude.pitch_rad - m.attitude.pitch_rad;
+  const double e_yaw = WrapAngle(r.attitude.yaw_rad - m.attitude.yaw_rad);
+  return {g.roll.kp * e_roll - g.roll.kd * m.w_WB_B.x(),
+          g.pitch.kp * e_pitch - g.pitch.kd * m.w_WB_B.y(),
+          g.yaw.kp * e_yaw - g.yaw.kd * m.w_WB_B.z()};
+}
+
+double CollectiveThrustN(const PdGains& g, double mass_kg, double gravity_mps2, bool altitude_hold,
+                         const Measurement& m, const Reference& r) {
+  const double weight_N = mass_kg * gravity_mps2;
+  if (!altitude_hold) return weight_N;
+  const double f = weight_N + g.altitude.kp * (r.z_m - m.z_m) - g.altitude.kd * m.vz_mps;
+  return f / (std::cos(m.attitude.roll_rad) * std::cos(m.attitude.pitch_rad));
+}
+
+}  // namespace xquad

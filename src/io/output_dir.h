@@ -1,0 +1,30 @@
+#pragma once
+// Result folders: files are written to a staging folder and moved into place only on Commit, so a
+// failed run leaves the previous results as they were.
+
+#include <string>
+
+namespace xquad {
+
+class OutputDir {
+ public:
+  /// Creates `dir` (if needed) and a fresh staging folder inside it.
+  explicit OutputDir(const std::string& dir);
+  /// Removes the staging folder unless committed.
+  ~OutputDir();
+  OutputDir(const OutputDir&) = delete;
+  OutputDir& operator=(const OutputDir&) = delete;
+
+  /// Where to write `file_name` before Commit.
+  std::string Staged(const std::string& file_name) const;
+  /// Moves every staged file into the folder, replacing files of the same name.
+  void Commit();
+  const std::string& dir() const { return dir_; }
+
+ private:
+  std::string dir_;
+  std::string staging_;
+  bool committed_ = false;
+};
+
+}  // namespace xquad

@@ -1,0 +1,49 @@
+#include "io/summary.h"
+
+#include <fstream>
+#include <stdexcept>
+
+#include "xquad/version.h"
+
+namespace xquad {
+namespace {
+
+nlohmann::ordered_json OrNull(const std::optional<double>& v) {
+  return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+}
+
+}  // namespace
+
+nlohmann::ordered_json AxisMetricsJson(const AxisMetrics& m) {
+  return {{"max_abs_error_rad", m.max_abs_error_rad},
+          {"rms_error_rad", m.rms_error_rad},
+          {"settling_time_s", OrNull(m.settling_time_s)},
+          {"settling_to_final_s", OrNull(m.settling_to_final_s)},
+          {"steady_state_error_rad", OrNull(m.steady_state_error_rad)}};
+}
+
+nlohmann::ordered_json SummaryJson(const Scenario& s, const RunResult& r) {
+  nlohmann::ordered_json j;
+  j["status"] = RunStatusName(r.status);
+  if (!r.message.empty()) j["message"] = r.message;
+  j["metrics"] = {{"roll", AxisMetricsJson(r.roll)},
+                  {"pitch", AxisMetricsJson(r.pitch)},
+                  {"yaw", AxisMetricsJson(r.yaw)},
+                  {"rotor_rms_deviation_radps", r.rotor_rms_deviation_radps},
+                  {"hover_speed_radps", r.hover_speed_radps},
+                  {"saturated_steps", r.saturated_steps}};
+  j["steps"] = r.steps;
+  j["wall_time_s"] = r.wall_time_s;
+  j["version"] = kVersion;
+  j["scenario"] = ScenarioToJson(s);
+  return j;
+}
+
+void WriteJsonFile(const std::string& path, const nlohmann::ordered_json& j) {
+  std::ofstream out(path, std::ios::binary);
+  out << j.dump(2) << '\n';
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+}  // namespace xquad

@@ -1,0 +1,22 @@
+#pragma once
+// summary.json of one run (SPEC §8).
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "scenario/scenario.h"
+#include "sim/simulation.h"
+
+namespace xquad {
+
+/// The summary of a run: status, metrics per axis, the resolved scenario, steps, wall time, version.
+nlohmann::ordered_json SummaryJson(const Scenario& s, const RunResult& r);
+
+/// JSON of one axis's metrics (optional values become null).
+nlohmann::ordered_json AxisMetricsJson(const AxisMetrics& m);
+
+/// Writes `j` to `path` with two-space indentation and a final newline; throws on error.
+void WriteJsonFile(const std::string& path, const nlohmann::ordered_json& j);
+
+}  // namespace xquad

@@ -1,0 +1,25 @@
+#pragma once
+// ZYX Euler angles (paper eq. 4): R_WB = Rz(yaw) Ry(pitch) Rx(roll).
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace xquad {
+
+/// Roll, pitch, yaw [rad]; yaw wrapped to (-π, π].
+struct Euler {
+  double roll_rad = 0.0;
+  double pitch_rad = 0.0;
+  double yaw_rad = 0.0;
+};
+
+/// R_WB from ZYX Euler angles.
+Eigen::Quaterniond QuaternionFromEuler(const Euler& e);
+
+/// ZYX Euler angles of R_WB.
+Euler EulerFromRotation(const Eigen::Matrix3d& R_WB);
+
+/// An angle wrapped to (-π, π] [rad].
+double WrapAngle(double a_rad);
+
+}  // namespace xquad

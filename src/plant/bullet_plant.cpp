@@ -1,0 +1,108 @@
+#include "plant/bullet_plant.h"
+
+#include <btBulletDynamicsCommon.h>
+
+#include "plant/rotor_wrench.h"
+
+static_assert(sizeof(btScalar) == 8, "xquad needs Bullet in double precision (bullet-float64)");
+
+namespace xquad {
+namespace {
+
+btVector3 ToBt(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+Eigen::Vector3d FromBt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+
+}  // namespace
+
+// Everything Bullet, owned here; destroyed in reverse order of construction.
+struct BulletPlant::World {
+  btDefaultCollisionConfiguration collision_config;
+  btCollisionDispatcher dispatcher{&collision_config};
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
+  btEmptyShape shape;  // no contacts: the body only needs mass and inertia
+  std::unique_ptr<btRigidBody> body;
+
+  ~World() {
+    if (body) world.removeRigidBody(body.get());
+  }
+};
+
+BulletPlant::BulletPlant(const Airframe& a, Translation translation)
+    : airframe_(a), translation_(translation), world_(std::make_unique<World>()) {
+  world_->world.setGravity(btVector3(0.0, 0.0, -a.gravity_mps2));
+  const btVector3 inertia(a.inertia_kgm2[0], a.inertia_kgm2[1], a.inertia_kgm2[2]);
+  btRigidBody::btRigidBodyConstructionInfo info(a.mass_kg, nullptr, &world_->shape, inertia);
+  info.m_linearDamping = 0.0;
+  info.m_angularDamping = 0.0;
+  info.m_linearSleepingThreshold = 0.0;
+  info.m_angularSleepingThreshold = 0.0;
+  world_->body = std::make_unique<btRigidBody>(info);
+  world_->body->setActivationState(DISABLE_DEACTIVATION);
+  // Bullet's default, stated: the gyroscopic term ω×Iω is integrated implicitly in the body frame.
+  world_->body->setFlags(world_->body->getFlags() | BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
+  world_->world.addRigidBody(world_->body.get());
+  Reset(RigidState{});
+}
+
+BulletPlant::~BulletPlant() = default;
+
+void BulletPlant::Reset(const RigidState& s) {
+  btRigidBody& body = *world_->body;
+  btTransform tr;
+  tr.setOrigin(ToBt(s.p_WB_W));
+  tr.setRotation(btQuaternion(s.q_WB.x(), s.q_WB.y(), s.q_WB.z(), s.q_WB.w()));
+  body.setWorldTransform(tr);
+  body.setInterpolationWorldTransform(tr);
+  body.setLinearVelocity(ToBt(s.v_WB_W));
+  body.setAngularVelocity(tr.getBasis() * ToBt(s.w_WB_B));
+  body.setInterpolationLinearVelocity(body.getLinearVelocity());
+  body.setInterpolationAngularVelocity(body.getAngularVelocity());
+  body.clearForces();
+  p_locked_W_ = s.p_WB_W;
+  ReadState();
+}
+
+void BulletPlant::Step(const PlantInput& in, double dt_s) {
+  btRigidBody& body = *world_->body;
+  const btMatrix3x3& R_WB = body.getWorldTransform().getBasis();
+
+  // Rotors: thrust along body +z at each arm position; drag torque about body z. applyForce wants
+  // the force and the offset from the centre of mass both in world axes.
+  double q_drag_B = 0.0;
+  for (int i = 0; i < kRotorCount; ++i) {
+    const btVector3 F_B(0.0, 0.0, RotorThrustN(airframe_, in.w_radps[i]));
+    body.applyForce(R_WB * F_B, R_WB * ToBt(RotorPosition_B(airframe_, i)));
+    q_drag_B += RotorDragTorqueNm(airframe_, i, in.w_radps[i]);
+  }
+  body.applyTorque(R_WB * btVector3(0.0, 0.0, q_drag_B));
+
+  // Disturbance: a force at its offset point; the engine takes r × F.
+  const btVector3 fd_W = in.dist_frame == ForceFrame::kWorld ? ToBt(in.f_dist) : R_WB * ToBt(in.f_dist);
+  body.applyForce(fd_W, R_WB * ToBt(in.p_dist_B));
+
+  world_->world.stepSimulation(dt_s, 0, dt_s);
+
+  // Locked translation: put the centre of mass back; rotation is untouched (SPEC §4).
+  if (translation_ == Translation::kLocked) {
+    btTransform tr = body.getWorldTransform();
+    tr.setOrigin(ToBt(p_locked_W_));
+    body.setWorldTransform(tr);
+    body.setLinearVelocity(btVector3(0.0, 0.0, 0.0));
+  }
+  ReadState();
+}
+
+void BulletPlant::ReadState() {
+  const btRigidBody& body = *world_->body;
+  const btTransform& tr = body.getWorldTransform();
+  const btQuaternion q = tr.getRotation();
+  state_.p_WB_W = FromBt(tr.getOrigin());
+  state_.v_WB_W = FromBt(body.getLinearVelocity());
+  state_.q_WB = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z());
+  // Bullet keeps ω in world axes; body rates are R_WBᵀ ω_W.
+  state_.w_WB_B = FromBt(tr.getBasis().transpose() * body.getAngularVelocity());
+}
+
+}  // namespace xquad

@@ -1,0 +1,158 @@
+#pragma once
+// A scenario: everything one run needs, as plain structs with the defaults of the paper's setup.
+// Decoded from YAML with every key checked; written back out, resolved, with every result.
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "control/pd.h"
+#include "disturbance/disturbance.h"
+#include "model/airframe.h"
+#include "plant/plant.h"
+
+namespace xquad {
+
+inline constexpr std::pair<PlantKind, const char*> kPlantNames[] = {
+    {PlantKind::kBullet, "bullet"}, {PlantKind::kRigid, "rigid"}, {PlantKind::kPaper, "paper"}};
+constexpr const auto& EnumNames(PlantKind) { return kPlantNames; }
+
+inline constexpr std::pair<Translation, const char*> kTranslationNames[] = {{Translation::kLocked, "locked"},
+                                                                            {Translation::kFree, "free"}};
+constexpr const auto& EnumNames(Translation) { return kTranslationNames; }
+
+enum class ControllerType { kPd };
+inline constexpr std::pair<ControllerType, const char*> kControllerTypeNames[] = {{ControllerType::kPd, "pd"}};
+constexpr const auto& EnumNames(ControllerType) { return kControllerTypeNames; }
+
+struct PhysicsConfig {
+  PlantKind plant = PlantKind::kBullet;
+  double dt_s = 0.001;                           ///< fixed physics step [s]
+  Translation translation = Translation::kLocked;
+
+  template <class Self, class F>
+  static void Fields(Self& s, F&& f) {
+    f("plant", s.plant);
+    f("dt_s", s.dt_s);
+    f("translation", s.translation);
+  }
+};
+
+struct ControllerConfig {
+  ControllerType type = ControllerType::kPd;
+  PdGains gains;
+  double rate_Hz = 0.0;  ///< control rate [Hz]; 0 = every physics step; lower holds the output between updates
+
+  template <class Self, class F>
+  static void Fields(Self& s, F&& f) {
+    f("type", s.type);
+    f("roll", s.gains.roll);
+    f("pitch", s.gains.pitch);
+    f("yaw", s.gains.yaw);
+    f("altitude", s.gains.altitude);
+    f("rate_Hz", s.rate_Hz);
+  }
+};
+
+/// Gyro imperfections, drawn from a std::mt19937_64 seeded by the scenario's seed.
+struct SensorsConfig {
+  double gyro_noise_radps = 0.0;                 ///< white-noise standard deviation per axis [rad/s]
+  std::array<double, 3> gyro_bias_radps{0.0, 0.0, 0.0};  ///< constant bias p, q, r [rad/s]
+
+  template <class Self, class F>
+  static void Fields(Self& s, F&& f) {
+    f("gyro_noise_radps", s.gyro_noise_radps);
+    f("gyro_bias_radps", s.gyro_bias_radps);
+  }
+};
+
+struct InitialConfig {
+  double roll_rad = 0.0, pitch_rad = 0.0, yaw_rad = 0.0;
+  double p_radps = 0.0, q_radps = 0.0, r_radps = 0.0;  ///< body rates [rad/s]
+
+  template <class Self, class F>
+  static void Fields(Self& s, F&& f) {
+    f("roll_rad", s.roll_rad);
+    f("pitch_rad", s.pitch_rad);
+    f("yaw_rad", s.yaw_rad);
+    f("p_radps", s.p_radps);
+    f("q_radps", s.q_radps);
+    f("r_radps", s.r_radps);
+  }
+};
+
+struct OutputConfig {
+  int log_every = 1;  ///< write every n-th physics step to timeseries.csv (metrics always use every step)
+
+  template <class Self, class F>
+  static void Fields(Self& s, F&& f) {
+    f("log_every", s.log_every);
+  }
+};
+
+struct MetricsConfig {
+  double band_rad = 0.01;  ///< settling band for settling_time_s [rad]
+
+  template <class Self, class F>
+  static void Fields(Self& s, F&& f) {
+    f("band_rad", s.band_rad);
+  }
+};
+
+struct Scenario {
+  std::string name = "default";
+  double duration_s = 15.0;  ///< simulated time [s]
+  std::uint64_t seed = 0;    ///< seeds every random number of the run
+  PhysicsConfig physics;
+  Airframe model;
+  ControllerConfig controller;
+  DisturbanceConfig disturbance;
+  SensorsConfig sensors;
+  InitialConfig initial;
+  OutputConfig output;
+  MetricsConfig metrics;
+
+  std::string model_file;  ///< where `model` was read from; empty when inline (not a key)
+
+  template <class Self, class F>
+  static void Fields(Self& s, F&& f) {
+    f("name", s.name);
+    f("duration_s", s.duration_s);
+    f("seed", s.seed);
+    f("physics", s.physics);
+    f("model", s.model);
+    f("controller", s.controller);
+    f("disturbance", s.disturbance);
+    f("sensors", s.sensors);
+    f("initial", s.initial);
+    f("output", s.output);
+    f("metrics", s.metrics);
+  }
+};
+
+/// One `--set key.path=value`.
+struct Override {
+  std::string key_path;
+  std::string yaml_value;
+};
+
+/// Splits "key.path=value" into an Override; throws InputError when there is no '='.
+Override ParseOverride(const std::string& text);
+
+/// Loads a scenario file (or, with an empty path, the embedded default), applies the overrides and
+/// checks every key and value. Throws InputError naming file:line:col (or --set) and the key.
+Scenario LoadScenario(const std::string& path, const std::vector<Override>& overrides);
+
+/// The YAML text of the embedded default scenario.
+const char* DefaultScenarioYaml();
+
+/// The fully resolved scenario as JSON (every key, defaults included).
+nlohmann::ordered_json ScenarioToJson(const Scenario& s);
+
+/// Number of physics steps of the run: round(duration_s / dt_s).
+long long StepCount(const Scenario& s);
+
+}  // namespace xquad

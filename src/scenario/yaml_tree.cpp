@@ -1,0 +1,143 @@
+#include "scenario/yaml_tree.h"
+
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "scenario/input_error.h"
+
+namespace xquad {
+namespace {
+
+constexpr const char* kSetSource = "--set";
+
+std::vector<std::string> SplitPath(const std::string& key_path) {
+  std::vector<std::string> parts;
+  std::string part;
+  std::istringstream in(key_path);
+  while (std::getline(in, part, '.')) parts.push_back(part);
+  return parts;
+}
+
+bool IsPrefix(const std::string& prefix, const std::string& path) {
+  return path == prefix || (path.size() > prefix.size() && path.compare(0, prefix.size(), prefix) == 0 &&
+                            path[prefix.size()] == '.');
+}
+
+std::string Location(const std::string& source, const YAML::Mark& mark) {
+  if (mark.is_null()) return source;
+  return fmt::format("{}:{}:{}", source, mark.line + 1, mark.column + 1);
+}
+
+}  // namespace
+
+YamlTree YamlTree::Parse(const std::string& text, const std::string& source) {
+  YamlTree t;
+  t.source_ = source;
+  try {
+    t.root_ = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(fmt::format("error: {}: {}", Location(source, e.mark), e.msg));
+  }
+  if (t.root_.IsNull()) t.root_ = YAML::Node(YAML::NodeType::Map);
+  if (!t.root_.IsMap()) {
+    throw InputError(fmt::format("error: {}: expected a map of keys at the top level", Location(source, t.root_.Mark())));
+  }
+  return t;
+}
+
+YamlTree YamlTree::LoadFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(fmt::format("error: {}: cannot open the file", path));
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return Parse(buffer.str(), path);
+}
+
+void YamlTree::Set(const std::string& key_path, const std::string& yaml_value) {
+  const std::vector<std::string> parts = SplitPath(key_path);
+  for (const std::string& p : parts) {
+    if (p.empty()) throw InputError(fmt::format("error: --set: '{}': empty part in the key path", key_path));
+  }
+  if (parts.empty()) throw InputError("error: --set: expected key.path=value");
+  YAML::Node value;
+  try {
+    value = YAML::Load(yaml_value);
+  } catch (const YAML::Exception& e) {
+    throw InputError(fmt::format("error: --set: {}: the value is not valid YAML: {}", key_path, e.msg));
+  }
+  YAML::Node node = root_;
+  std::string walked;
+  for (size_t i = 0; i + 1 < parts.size(); ++i) {
+    walked += (i ? "." : "") + parts[i];
+    YAML::Node next = node[parts[i]];
+    if (!next || next.IsNull()) {
+      node[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      next = node[parts[i]];
+    } else if (!next.IsMap()) {
+      throw InputError(fmt::format("error: --set: {}: {} holds a value, not a map of keys", key_path, walked));
+    }
+    node.reset(next);
+  }
+  node[parts.back()] = value;
+  for (auto it = sources_.begin(); it != sources_.end();) {
+    it = IsPrefix(key_path, it->first) ? sources_.erase(it) : std::next(it);
+  }
+  sources_[key_path] = kSetSource;
+}
+
+void YamlTree::Graft(const std::string& key, const YamlTree& other) {
+  root_[key] = other.root_;
+  for (auto it = sources_.begin(); it != sources_.end();) {
+    it = IsPrefix(key, it->first) ? sources_.erase(it) : std::next(it);
+  }
+  sources_[key] = other.source_;
+}
+
+YAML::Node YamlTree::Find(const std::string& key_path) const {
+  // Lookups go through const nodes: a non-const operator[] would insert the key.
+  YAML::Node cur;
+  cur.reset(root_);
+  for (const std::string& p : SplitPath(key_path)) {
+    if (!cur.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+    const YAML::Node& c = cur;
+    const YAML::Node next = c[p];
+    if (!next) return YAML::Node(YAML::NodeType::Undefined);
+    cur.reset(next);
+  }
+  return cur;
+}
+
+std::string YamlTree::SourceOf(const std::string& key_path) const {
+  const std::string* best = &source_;
+  size_t best_len = 0;
+  for (const auto& [prefix, src] : sources_) {
+    if (IsPrefix(prefix, key_path) && prefix.size() >= best_len) {
+      best = &src;
+      best_len = prefix.size();
+    }
+  }
+  return *best;
+}
+
+std::string YamlTree::Where(const std::string& key_path) const {
+  const std::string src = SourceOf(key_path);
+  if (src == kSetSource) return src;
+  std::string path = key_path;
+  while (true) {
+    const YAML::Node n = Find(path);
+    if (n.IsDefined()) return Location(src, n.Mark());
+    const size_t dot = path.rfind('.');
+    if (dot == std::string::npos) return src;
+    path.resize(dot);
+  }
+}
+
+std::string YamlTree::FileOf(const std::string& key_path) const {
+  const std::string src = SourceOf(key_path);
+  return (src == kSetSource || (!src.empty() && src.front() == '<')) ? std::string() : src;
+}
+
+}  // namespace xquad

@@ -1,0 +1,40 @@
+#pragma once
+// A scenario's YAML tree with the source of every part (file:line:col or --set), so that an error
+// anywhere can say where the offending value came from.
+
+#include <map>
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+namespace xquad {
+
+class YamlTree {
+ public:
+  /// Parses `text`; `source` names it in errors (a file path, or "<embedded default>").
+  static YamlTree Parse(const std::string& text, const std::string& source);
+  /// Reads and parses a file.
+  static YamlTree LoadFile(const std::string& path);
+
+  /// Replaces the value at a dotted key path, parsed as YAML, creating maps on the way. Source: "--set".
+  void Set(const std::string& key_path, const std::string& yaml_value);
+  /// Replaces the subtree at a top-level key with `other`'s root, keeping other's source for it.
+  void Graft(const std::string& key, const YamlTree& other);
+
+  const YAML::Node& root() const { return root_; }
+  /// The node at a dotted key path, or an invalid node.
+  YAML::Node Find(const std::string& key_path) const;
+  /// "FILE:LINE:COL" of the value at key_path (or of its nearest present parent), or "--set".
+  std::string Where(const std::string& key_path) const;
+  /// The file a key path's value came from, "" for --set or embedded text.
+  std::string FileOf(const std::string& key_path) const;
+
+ private:
+  std::string SourceOf(const std::string& key_path) const;
+
+  YAML::Node root_;
+  std::string source_;                          // source of the whole tree
+  std::map<std::string, std::string> sources_;  // key path prefix -> source of that subtree
+};
+
+}  // namespace xquad

@@ -1,0 +1,29 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(XQUAD_TESTS
+  airframe_test
+  mixer_test
+  attitude_test
+  disturbance_test
+  bullet_plant_test
+  pd_test
+  metrics_test
+  scenario_test
+  simulation_test
+  csv_test
+)
+foreach(t ${XQUAD_TESTS})
+  add_executable(${t} ${t}.cpp)
+  target_compile_options(${t} PRIVATE ${XQUAD_WARNINGS})
+  target_link_libraries(${t} PRIVATE xquad_core GTest::gtest_main)
+  target_compile_definitions(${t} PRIVATE XQUAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60)
+endforeach()
+
+# CLI smoke tests: the binary itself.
+add_test(NAME cli.help COMMAND xquad --help)
+add_test(NAME cli.short_run COMMAND xquad run --set duration_s=0.1 --out ${CMAKE_CURRENT_BINARY_DIR}/smoke_run -q)
+# Bad input must exit exactly 2 (not crash, not 1).
+add_test(NAME cli.unknown_key_exits_2
+  COMMAND sh -c "\"$0\" run --set controller.rol.kp=1 --out \"$1\"; test $? -eq 2" $<TARGET_FILE:xquad> ${CMAKE_CURRENT_BINARY_DIR}/smoke_bad)
