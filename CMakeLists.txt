@@ -33,7 +33,11 @@ add_library(xquad_core
   src/plant/rotor_wrench.cpp
   src/plant/bullet_plant.cpp
   src/plant/make_plant.cpp
+  src/plant/rigid_plant.cpp
+  src/plant/paper_plant.cpp
+  src/validate/validate.cpp
   src/control/pd.cpp
+  src/control/afc.cpp
   src/disturbance/disturbance.cpp
   src/scenario/scenario.cpp
   src/scenario/yaml_tree.cpp
@@ -43,6 +47,7 @@ add_library(xquad_core
   src/io/output_dir.cpp
   src/io/summary.cpp
   src/cli/run_command.cpp
+  src/cli/validate_command.cpp
 )
 target_include_directories(xquad_core PUBLIC src ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(xquad_core PRIVATE XQUAD_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")

@@ -12,6 +12,9 @@ set(XQUAD_TESTS
   scenario_test
   simulation_test
   csv_test
+  rigid_plant_test
+  paper_plant_test
+  validate_test
 )
 foreach(t ${XQUAD_TESTS})
   add_executable(${t} ${t}.cpp)
@@ -27,3 +30,6 @@ add_test(NAME cli.short_run COMMAND xquad run --set duration_s=0.1 --out ${CMAKE
 # Bad input must exit exactly 2 (not crash, not 1).
 add_test(NAME cli.unknown_key_exits_2
   COMMAND sh -c "\"$0\" run --set controller.rol.kp=1 --out \"$1\"; test $? -eq 2" $<TARGET_FILE:xquad> ${CMAKE_CURRENT_BINARY_DIR}/smoke_bad)
+# Cross-validation of the paper's sine case must pass (SPEC §5).
+add_test(NAME cli.validate_sine
+  COMMAND xquad validate ${PROJECT_SOURCE_DIR}/scenarios/paper/sine.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/validate_sine -q)

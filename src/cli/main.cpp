@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/run_command.h"
+#include "cli/validate_command.h"
 #include "scenario/input_error.h"
 #include "xquad/version.h"
 
@@ -38,6 +39,15 @@ int main(int argc, char** argv) {
       ->take_all();
   run_cmd->add_flag("-q,--quiet", run.quiet, "No summary line on stderr");
 
+  ValidateOptions validate;
+  CLI::App* validate_cmd = app.add_subcommand(
+      "validate", "Cross-validate one scenario on the bullet, rigid and paper plants: validation.json, report.md");
+  validate_cmd->add_option("scenario", validate.scenario_path, "Scenario YAML")->required()->check(CLI::ExistingFile);
+  validate_cmd->add_option("--out", validate.out_dir, "Result folder (default: results/<scenario name>/validation)");
+  validate_cmd->add_option("--set", validate.sets, "Override a scenario key: key.path=value (value parsed as YAML)")
+      ->take_all();
+  validate_cmd->add_flag("-q,--quiet", validate.quiet, "No report on stdout");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -49,6 +59,7 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, OnStopSignal);
   try {
     if (run_cmd->parsed()) return RunCommand(run, &g_stop_signal);
+    if (validate_cmd->parsed()) return ValidateCommand(validate, &g_stop_signal);
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;

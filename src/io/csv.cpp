@@ -19,7 +19,8 @@ const std::vector<std::string>& TimeseriesColumns() {
       "t_s",         "roll_rad",    "pitch_rad",   "yaw_rad",     "p_radps",     "q_radps",
       "r_radps",     "x_m",         "y_m",         "z_m",         "w1_radps",    "w2_radps",
       "w3_radps",    "w4_radps",    "dist_N",      "u1_cmd_N",    "tau_x_cmd_Nm", "tau_y_cmd_Nm",
-      "tau_z_cmd_Nm", "tau_dist_x_Nm", "tau_dist_y_Nm", "tau_dist_z_Nm", "saturated"};
+      "tau_z_cmd_Nm", "tau_dist_x_Nm", "tau_dist_y_Nm", "tau_dist_z_Nm", "saturated",
+      "w_afc_roll_radps", "w_afc_pitch_radps", "tau_est_x_Nm", "tau_est_y_Nm"};
   return columns;
 }
 
@@ -61,7 +62,12 @@ void CsvWriter::Write(const LogRow& row) {
   for (int i = 0; i < 3; ++i) Put(row.cmd.tau_B[i]);
   for (int i = 0; i < 3; ++i) Put(row.tau_dist_B[i]);
   buffer_[used_++] = row.saturated ? '1' : '0';
-  buffer_[used_++] = '\n';
+  buffer_[used_++] = ',';
+  Put(row.w_afc_radps.x());
+  Put(row.w_afc_radps.y());
+  Put(row.tau_est_B.x());
+  Put(row.tau_est_B.y());
+  buffer_[used_ - 1] = '\n';  // the last Put's separator ends the row
 }
 
 void CsvWriter::Flush() {

@@ -32,6 +32,10 @@ nlohmann::ordered_json SummaryJson(const Scenario& s, const RunResult& r) {
                   {"rotor_rms_deviation_radps", r.rotor_rms_deviation_radps},
                   {"hover_speed_radps", r.hover_speed_radps},
                   {"saturated_steps", r.saturated_steps}};
+  if (r.tau_est_rms_error_x_Nm) {
+    j["metrics"]["afc"] = {{"tau_est_rms_error_x_Nm", *r.tau_est_rms_error_x_Nm},
+                           {"tau_est_rms_error_y_Nm", OrNull(r.tau_est_rms_error_y_Nm)}};
+  }
   j["steps"] = r.steps;
   j["wall_time_s"] = r.wall_time_s;
   j["version"] = kVersion;

@@ -53,8 +53,8 @@ void BulletPlant::Reset(const RigidState& s) {
   btTransform tr;
   tr.setOrigin(ToBt(s.p_WB_W));
   tr.setRotation(btQuaternion(s.q_WB.x(), s.q_WB.y(), s.q_WB.z(), s.q_WB.w()));
-  body.setWorldTransform(tr);
-  body.setInterpolationWorldTransform(tr);
+  // setCenterOfMassTransform, not setWorldTransform: it also updates the world-frame inertia tensor.
+  body.setCenterOfMassTransform(tr);
   body.setLinearVelocity(ToBt(s.v_WB_W));
   body.setAngularVelocity(tr.getBasis() * ToBt(s.w_WB_B));
   body.setInterpolationLinearVelocity(body.getLinearVelocity());
@@ -86,6 +86,7 @@ void BulletPlant::Step(const PlantInput& in, double dt_s) {
 
   // Locked translation: put the centre of mass back; rotation is untouched (SPEC §4).
   if (translation_ == Translation::kLocked) {
+    // Only the origin changes, so the world inertia tensor stays valid.
     btTransform tr = body.getWorldTransform();
     tr.setOrigin(ToBt(p_locked_W_));
     body.setWorldTransform(tr);

@@ -1,7 +1,9 @@
 #include <stdexcept>
 
 #include "plant/bullet_plant.h"
+#include "plant/paper_plant.h"
 #include "plant/plant.h"
+#include "plant/rigid_plant.h"
 
 namespace xquad {
 
@@ -10,10 +12,11 @@ std::unique_ptr<Plant> MakePlant(PlantKind kind, const Airframe& a, Translation 
     case PlantKind::kBullet:
       return std::make_unique<BulletPlant>(a, translation);
     case PlantKind::kRigid:
+      return std::make_unique<RigidPlant>(a, translation);
     case PlantKind::kPaper:
-      break;
+      return std::make_unique<PaperPlant>(a, translation);
   }
-  throw std::logic_error("plant not built yet");
+  throw std::logic_error("unknown plant kind");
 }
 
 }  // namespace xquad

@@ -17,12 +17,12 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
-constexpr const char* kDefaultScenario = R"(# Embedded default: the paper's sine case (PD until AFC exists).
+constexpr const char* kDefaultScenario = R"(# Embedded default: the paper's sine case under PDAFC, Csens 0.18, paper form (SPEC §8).
 name: default
 duration_s: 15
 model: tamami2014.yaml
 physics: {plant: bullet, dt_s: 0.001, translation: locked}
-controller: {type: pd}
+controller: {type: pd_afc, afc: {form: paper, csens: 0.18}}
 disturbance: {waveform: sine, amplitude_N: 0.2, frequency_Hz: 0.4, offset_m: [0.0, 0.190]}
 )";
 
@@ -172,9 +172,10 @@ std::string ResolveModelPath(const std::string& name, const std::string& base_di
 }
 
 // A scalar `model` is a file name: replace it by that file's tree (errors there name that file).
-void ExpandModel(YamlTree* tree) {
+// Returns the file's path, or "" when the model is inline.
+std::string ExpandModel(YamlTree* tree) {
   const YAML::Node m = tree->Find("model");
-  if (!m || !m.IsScalar()) return;
+  if (!m || !m.IsScalar()) return "";
   const std::string where = tree->Where("model");
   const std::string file = tree->FileOf("model");
   std::string base_dir;  // the embedded default looks in models/ only
@@ -190,6 +191,7 @@ void ExpandModel(YamlTree* tree) {
                                  where, m.Scalar(), XQUAD_MODELS_DIR));
   }
   tree->Graft("model", YamlTree::LoadFile(path));
+  return path;
 }
 
 void Validate(const Scenario& s, const Decoder& d) {
@@ -222,6 +224,15 @@ void Validate(const Scenario& s, const Decoder& d) {
   if (s.controller.rate_Hz * s.physics.dt_s > 1.0 + 1e-12) {
     d.Fail("controller.rate_Hz", fmt::format("must not exceed the physics rate 1/dt_s = {} Hz", 1.0 / s.physics.dt_s));
   }
+  const AfcConfig& afc = s.controller.afc;
+  if (!(afc.csens >= 0.0 && afc.csens <= 1.0)) {
+    d.Fail("controller.afc.csens", fmt::format("must lie in [0, 1] (got {})", afc.csens));
+  }
+  if (!(afc.gain >= 0.0 && afc.gain <= 1.0)) {
+    d.Fail("controller.afc.gain", fmt::format("must lie in [0, 1] (got {})", afc.gain));
+  }
+  positive(afc.inertia_scale, "controller.afc.inertia_scale");
+  non_negative(afc.filter_hz, "controller.afc.filter_hz");
   non_negative(s.disturbance.frequency_Hz, "disturbance.frequency_Hz");
   non_negative(s.disturbance.length_s, "disturbance.length_s");
   non_negative(s.sensors.gyro_noise_radps, "sensors.gyro_noise_radps");
@@ -248,7 +259,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<Override>& over
   for (const Override& o : overrides) {
     if (o.key_path == "model") tree.Set(o.key_path, o.yaml_value);
   }
-  ExpandModel(&tree);
+  const std::string model_file = ExpandModel(&tree);
   for (const Override& o : overrides) {
     if (o.key_path != "model") tree.Set(o.key_path, o.yaml_value);
   }
@@ -256,7 +267,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<Override>& over
   Scenario s;
   const Decoder decoder(tree);
   decoder.Decode(tree.root(), "", s);
-  s.model_file = tree.FileOf("model");
+  s.model_file = model_file;
   Validate(s, decoder);
   return s;
 }

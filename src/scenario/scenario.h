@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "control/afc.h"
 #include "control/pd.h"
 #include "disturbance/disturbance.h"
 #include "model/airframe.h"
@@ -24,8 +25,9 @@ inline constexpr std::pair<Translation, const char*> kTranslationNames[] = {{Tra
                                                                             {Translation::kFree, "free"}};
 constexpr const auto& EnumNames(Translation) { return kTranslationNames; }
 
-enum class ControllerType { kPd };
-inline constexpr std::pair<ControllerType, const char*> kControllerTypeNames[] = {{ControllerType::kPd, "pd"}};
+enum class ControllerType { kPd, kPdAfc };
+inline constexpr std::pair<ControllerType, const char*> kControllerTypeNames[] = {{ControllerType::kPd, "pd"},
+                                                                                  {ControllerType::kPdAfc, "pd_afc"}};
 constexpr const auto& EnumNames(ControllerType) { return kControllerTypeNames; }
 
 struct PhysicsConfig {
@@ -45,6 +47,7 @@ struct ControllerConfig {
   ControllerType type = ControllerType::kPd;
   PdGains gains;
   double rate_Hz = 0.0;  ///< control rate [Hz]; 0 = every physics step; lower holds the output between updates
+  AfcConfig afc;         ///< used when type is pd_afc
 
   template <class Self, class F>
   static void Fields(Self& s, F&& f) {
@@ -54,6 +57,7 @@ struct ControllerConfig {
     f("yaw", s.gains.yaw);
     f("altitude", s.gains.altitude);
     f("rate_Hz", s.rate_Hz);
+    f("afc", s.afc);
   }
 };
 

@@ -21,9 +21,10 @@ std::vector<std::string> SplitPath(const std::string& key_path) {
   return parts;
 }
 
+// True when `path` is `prefix` or lies under it ("a.b" is under "a"; so is "a[1]").
 bool IsPrefix(const std::string& prefix, const std::string& path) {
   return path == prefix || (path.size() > prefix.size() && path.compare(0, prefix.size(), prefix) == 0 &&
-                            path[prefix.size()] == '.');
+                            (path[prefix.size()] == '.' || path[prefix.size()] == '['));
 }
 
 std::string Location(const std::string& source, const YAML::Mark& mark) {
@@ -125,7 +126,8 @@ std::string YamlTree::SourceOf(const std::string& key_path) const {
 std::string YamlTree::Where(const std::string& key_path) const {
   const std::string src = SourceOf(key_path);
   if (src == kSetSource) return src;
-  std::string path = key_path;
+  // "a.b[2]" is located at the list a.b.
+  std::string path = key_path.substr(0, key_path.find('['));
   while (true) {
     const YAML::Node n = Find(path);
     if (n.IsDefined()) return Location(src, n.Mark());

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "control/afc.h"
 #include "control/pd.h"
 #include "disturbance/disturbance.h"
 #include "plant/plant.h"
@@ -58,6 +59,16 @@ RunResult Simulate(const Scenario& s, LogSink* sink, const std::atomic<int>* sto
                                   s.sensors.gyro_bias_radps[2]);
   const Reference ref;  // level attitude, z = 0 (SPEC §4)
 
+  // AFC (SPEC §4): one of the two forms, or none under plain PD.
+  enum class AfcMode { kNone, kPaper, kTorque };
+  const AfcMode afc_form = s.controller.type != ControllerType::kPdAfc ? AfcMode::kNone
+                           : s.controller.afc.form == AfcForm::kPaper  ? AfcMode::kPaper
+                                                                       : AfcMode::kTorque;
+  const double control_dt = static_cast<double>(control_period) * dt;
+  PaperAfc paper_afc(a, s.controller.afc.csens);
+  TorqueAfc torque_afc(a, s.controller.afc);
+  Eigen::Vector2d tau_est_err_sq{0.0, 0.0};
+
   RunResult result;
   result.hover_speed_radps = HoverSpeedRadps(a);
   // Error samples for the metrics, one per physics step including t = 0; sized up front.
@@ -90,9 +101,20 @@ RunResult Simulate(const Scenario& s, LogSink* sink, const std::atomic<int>* sto
       m.vz_mps = x.v_WB_W.z();
       row.cmd.tau_B = PdTorque(s.controller.gains, m, ref);
       row.cmd.u1_N = CollectiveThrustN(s.controller.gains, a.mass_kg, a.gravity_mps2, free_flight, m, ref);
+      // input.w_radps still holds the speeds applied over the previous step (SPEC §2 "applied").
+      if (afc_form == AfcMode::kTorque) {
+        const Eigen::Vector2d tau_applied_B = Allocate(mixer.allocation(), input.w_radps).tau_B.head<2>();
+        row.tau_est_B = torque_afc.Update(m.w_WB_B, control_dt, tau_applied_B);
+        row.cmd.tau_B.head<2>() -= torque_afc.gain() * row.tau_est_B;
+      }
       const MixResult mix = mixer.Mix(row.cmd);
       w_cmd = mix.w_radps;
       row.saturated = mix.saturated;
+      if (afc_form == AfcMode::kPaper) {
+        row.w_afc_radps = paper_afc.Update(m.w_WB_B, control_dt, input.w_radps);
+        row.tau_est_B = paper_afc.tau_est_B();
+        if (AddAfcSpeeds(row.w_afc_radps, a.w_max_radps, &w_cmd)) row.saturated = true;
+      }
     }
     for (int i = 0; i < kRotorCount; ++i) input.w_radps[i] += motor_alpha * (w_cmd[i] - input.w_radps[i]);
     SetDisturbance(s.disturbance, t, &input);
@@ -103,6 +125,8 @@ RunResult Simulate(const Scenario& s, LogSink* sink, const std::atomic<int>* sto
     e_yaw.push_back(WrapAngle(ref.attitude.yaw_rad - att.yaw_rad));
     for (double w : input.w_radps) rotor_dev_sq += (w - result.hover_speed_radps) * (w - result.hover_speed_radps);
     if (row.saturated) ++result.saturated_steps;
+    row.tau_dist_B = input.p_dist_B.cross(R_WB.transpose() * DisturbanceForce_W(input, R_WB));
+    if (afc_form != AfcMode::kNone) tau_est_err_sq += (row.tau_est_B - row.tau_dist_B.head<2>()).cwiseAbs2();
     if (sink != nullptr && k % s.output.log_every == 0) {
       row.t_s = t;
       row.attitude = att;
@@ -110,7 +134,6 @@ RunResult Simulate(const Scenario& s, LogSink* sink, const std::atomic<int>* sto
       row.p_WB_W = x.p_WB_W;
       row.w_radps = input.w_radps;
       row.dist_N = -input.f_dist.z();
-      row.tau_dist_B = input.p_dist_B.cross(R_WB.transpose() * DisturbanceForce_W(input, R_WB));
       sink->Write(row);
     }
 
@@ -135,6 +158,11 @@ RunResult Simulate(const Scenario& s, LogSink* sink, const std::atomic<int>* sto
   result.pitch = ComputeAxisMetrics(e_pitch, dt, s.metrics.band_rad);
   result.yaw = ComputeAxisMetrics(e_yaw, dt, s.metrics.band_rad);
   result.rotor_rms_deviation_radps = std::sqrt(rotor_dev_sq / (kRotorCount * static_cast<double>(e_roll.size())));
+  if (afc_form != AfcMode::kNone) {
+    const double n = static_cast<double>(e_roll.size());
+    result.tau_est_rms_error_x_Nm = std::sqrt(tau_est_err_sq.x() / n);
+    result.tau_est_rms_error_y_Nm = std::sqrt(tau_est_err_sq.y() / n);
+  }
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
 }

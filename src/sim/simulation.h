@@ -2,6 +2,7 @@
 // The step loop: measure, control, mix, disturb, step the plant, log. One scenario, one run.
 
 #include <atomic>
+#include <optional>
 #include <string>
 
 #include <Eigen/Core>
@@ -24,6 +25,8 @@ struct LogRow {
   Wrench cmd;                                  ///< commanded thrust [N] and torques [N m]
   Eigen::Vector3d tau_dist_B{0.0, 0.0, 0.0};   ///< true disturbance torque p × F, body axes [N m]
   bool saturated = false;                      ///< the mixer clamped a rotor this step
+  Eigen::Vector2d w_afc_radps{0.0, 0.0};       ///< paper-form AFC increment, roll and pitch [rad/s]; 0 otherwise
+  Eigen::Vector2d tau_est_B{0.0, 0.0};         ///< AFC's estimated disturbance torque, x and y [N m]; 0 without AFC
 };
 
 /// Receives every logged row, in step order.
@@ -45,6 +48,8 @@ struct RunResult {
   double rotor_rms_deviation_radps = 0.0;  ///< RMS over steps and rotors of w_i - w_hover
   double hover_speed_radps = 0.0;
   long long saturated_steps = 0;
+  /// Where AFC runs: RMS over steps of estimated minus true disturbance torque, body x and y [N m].
+  std::optional<double> tau_est_rms_error_x_Nm, tau_est_rms_error_y_Nm;
   double wall_time_s = 0.0;
 };
 

@@ -1,0 +1,17 @@
+#pragma once
+// `xquad paper`: the paper's section IV regenerated (SPEC §7, §8).
+
+#include <atomic>
+#include <string>
+
+namespace xquad {
+
+struct PaperCommandOptions {
+  std::string out_dir = "results/paper";
+  int jobs = 1;  ///< runs at once; outputs are the same bytes whatever it is
+};
+
+/// Runs the reproduction and returns the exit code: 0, 3 when a run diverged, 128 + signal when stopped.
+int PaperCommand(const PaperCommandOptions& opt, const std::atomic<int>* stop);
+
+}  // namespace xquad

@@ -1,0 +1,51 @@
+#include "cli/validate_command.h"
+
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "cli/run_command.h"
+#include "io/output_dir.h"
+#include "io/summary.h"
+#include "scenario/scenario.h"
+#include "validate/validate.h"
+
+namespace xquad {
+
+int ValidateCommand(const ValidateOptions& opt, const std::atomic<int>* stop) {
+  std::vector<Override> overrides;
+  for (const std::string& text : opt.sets) overrides.push_back(ParseOverride(text));
+  const Scenario scenario = LoadScenario(opt.scenario_path, overrides);
+  const std::string out_dir = opt.out_dir.empty()
+                                  ? (std::filesystem::path("results") / scenario.name / "validation").string()
+                                  : opt.out_dir;
+
+  const ValidationResult result = Validate(scenario, stop);
+  if (result.status == RunStatus::kInterrupted) {
+    std::fprintf(stderr, "%s\n", result.message.c_str());
+    return 128 + (stop != nullptr ? stop->load() : SIGINT);
+  }
+
+  const std::string report = ValidationReport(scenario, result);
+  OutputDir out(out_dir);
+  WriteJsonFile(out.Staged("validation.json"), ValidationJson(scenario, result));
+  {
+    std::ofstream md(out.Staged("report.md"), std::ios::binary);
+    md << report;
+    md.close();
+    if (!md) throw std::runtime_error("cannot write " + out.Staged("report.md"));
+  }
+  out.Commit();
+
+  if (!opt.quiet) std::fputs(report.c_str(), stdout);
+  std::fprintf(stderr, "validate: %s -> %s\n", result.passed ? "pass" : "FAIL", out_dir.c_str());
+  if (result.status == RunStatus::kDiverged) {
+    std::fprintf(stderr, "error: %s\n", result.message.c_str());
+    return kExitDiverged;
+  }
+  return result.passed ? kExitOk : kExitCheckFailed;
+}
+
+}  // namespace xquad

@@ -1,0 +1,70 @@
+#include "plant/rigid_plant.h"
+
+#include "plant/rotor_wrench.h"
+
+namespace xquad {
+namespace {
+
+// Time derivative of a RigidState; the quaternion's as raw coefficients (x, y, z, w).
+struct Derivative {
+  Eigen::Vector3d p_dot{0.0, 0.0, 0.0};  // [m/s]
+  Eigen::Vector3d v_dot{0.0, 0.0, 0.0};  // [m/s²]
+  Eigen::Vector4d q_dot{0.0, 0.0, 0.0, 0.0};  // [1/s]
+  Eigen::Vector3d w_dot{0.0, 0.0, 0.0};  // [rad/s²]
+};
+
+// x + h·d, the quaternion left unnormalised (RK4 stages are not rotations).
+RigidState Advance(const RigidState& x, const Derivative& d, double h) {
+  RigidState y;
+  y.p_WB_W = x.p_WB_W + h * d.p_dot;
+  y.v_WB_W = x.v_WB_W + h * d.v_dot;
+  y.q_WB.coeffs() = x.q_WB.coeffs() + h * d.q_dot;
+  y.w_WB_B = x.w_WB_B + h * d.w_dot;
+  return y;
+}
+
+Derivative Evaluate(const Airframe& a, bool locked, const PlantInput& in, const RigidState& x) {
+  const Eigen::Matrix3d R_WB = x.q_WB.normalized().toRotationMatrix();
+  const BodyLoads loads = TotalLoads(a, in, R_WB);
+  const Eigen::Vector3d I(a.inertia_kgm2[0], a.inertia_kgm2[1], a.inertia_kgm2[2]);  // principal [kg m²]
+  const Eigen::Vector3d& w = x.w_WB_B;
+
+  Derivative d;
+  if (!locked) {
+    d.p_dot = x.v_WB_W;
+    d.v_dot = loads.f_W / a.mass_kg + Eigen::Vector3d(0.0, 0.0, -a.gravity_mps2);
+  }
+  d.q_dot = 0.5 * (x.q_WB * Eigen::Quaterniond(0.0, w.x(), w.y(), w.z())).coeffs();
+  // Euler's equations in the principal body frame.
+  d.w_dot = (loads.tau_B - w.cross(I.cwiseProduct(w))).cwiseQuotient(I);
+  return d;
+}
+
+}  // namespace
+
+RigidPlant::RigidPlant(const Airframe& a, Translation translation) : airframe_(a), translation_(translation) {}
+
+void RigidPlant::Reset(const RigidState& s) {
+  state_ = s;
+  state_.q_WB.normalize();
+}
+
+void RigidPlant::Step(const PlantInput& in, double dt_s) {
+  const bool locked = translation_ == Translation::kLocked;
+  const double h = dt_s;
+  const RigidState& x = state_;
+  // Classic RK4, the input held over the step.
+  const Derivative k1 = Evaluate(airframe_, locked, in, x);
+  const Derivative k2 = Evaluate(airframe_, locked, in, Advance(x, k1, 0.5 * h));
+  const Derivative k3 = Evaluate(airframe_, locked, in, Advance(x, k2, 0.5 * h));
+  const Derivative k4 = Evaluate(airframe_, locked, in, Advance(x, k3, h));
+  Derivative sum;
+  sum.p_dot = k1.p_dot + 2.0 * k2.p_dot + 2.0 * k3.p_dot + k4.p_dot;
+  sum.v_dot = k1.v_dot + 2.0 * k2.v_dot + 2.0 * k3.v_dot + k4.v_dot;
+  sum.q_dot = k1.q_dot + 2.0 * k2.q_dot + 2.0 * k3.q_dot + k4.q_dot;
+  sum.w_dot = k1.w_dot + 2.0 * k2.w_dot + 2.0 * k3.w_dot + k4.w_dot;
+  state_ = Advance(x, sum, h / 6.0);
+  state_.q_WB.normalize();
+}
+
+}  // namespace xquad

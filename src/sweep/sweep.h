@@ -1,0 +1,88 @@
+#pragma once
+// Sweeps (SPEC §8): a base scenario, fixed `set` overrides and a `grid` of keys; cases are the grid's product,
+// the first key varying slowest, numbered from 0. Serial here, or on a few threads; the output is the same
+// bytes either way. (Sharding and merge are a separate issue.)
+//
+// File format:
+//   name: csens                        # optional; default: the file's stem
+//   base: ../paper/constant.yaml       # resolved against the sweep file's folder
+//   set: {controller.type: pd_afc}     # key path -> YAML value, applied to every case
+//   grid:
+//     disturbance.waveform: [constant, sine]          # a list of YAML values
+//     controller.afc.csens: {from: 0, to: 0.3, step: 0.01}  # from + i·step, rounded to 12 significant digits
+//   plot: {x: controller.afc.csens, series: disturbance.waveform,
+//          y: [roll_rms_error_rad, roll_max_abs_error_rad]}  # optional: sweep_plot.{csv,gp,png}
+
+#include <atomic>
+#include <string>
+#include <vector>
+
+#include "scenario/scenario.h"
+#include "sim/simulation.h"
+
+namespace xquad {
+
+/// One grid axis: the key path and its values as YAML text (what --set would be given).
+struct GridAxis {
+  std::string key_path;
+  std::vector<std::string> values;
+};
+
+/// An optional figure of metrics against one grid key, one line per value of another.
+struct SweepPlot {
+  std::string x;                ///< grid key on the x axis
+  std::string series;           ///< grid key whose values make separate lines; empty: one line
+  std::vector<std::string> y;   ///< results.csv metric columns, one panel each
+};
+
+/// A decoded sweep file.
+struct Sweep {
+  std::string name;
+  std::string base_path;            ///< base scenario, resolved
+  std::vector<Override> set;        ///< fixed overrides, in file order
+  std::vector<GridAxis> grid;       ///< in file order; the first varies slowest
+  SweepPlot plot;                   ///< plot.x empty: no figure
+};
+
+/// Reads and checks a sweep file; throws InputError (FILE:LINE:COL: key: what) on bad input.
+Sweep LoadSweep(const std::string& path);
+
+/// Values of {from, to, step}: from + i·step for i = 0, 1, ... while <= to (with a 1e-9·step allowance),
+/// each rounded to 12 significant digits, as shortest round-trip text.
+std::vector<std::string> RangeValues(double from, double to, double step);
+
+/// Number of cases: the product of the grid's sizes (1 for an empty grid).
+long long CaseCount(const Sweep& s);
+
+/// The grid values of case `index` (one per axis, in grid order).
+std::vector<std::string> CaseValues(const Sweep& s, long long index);
+
+/// The overrides of case `index`: the sweep's `set`, then its grid values.
+std::vector<Override> CaseOverrides(const Sweep& s, long long index);
+
+/// Header of results.csv: case, the grid keys, status, the metric columns.
+std::vector<std::string> ResultsColumns(const Sweep& s);
+
+/// One results.csv row (no newline) of case `index` with result `r`.
+std::string ResultsRow(const Sweep& s, long long index, const RunResult& r);
+
+struct SweepOptions {
+  std::string out_dir;    ///< empty: results/<sweep name>
+  int jobs = 1;
+  bool progress = true;
+  bool figures = true;
+};
+
+/// Outcome of RunSweep.
+struct SweepSummary {
+  long long cases = 0;
+  long long diverged = 0;
+  bool interrupted = false;
+  std::string out_dir;
+};
+
+/// Loads every case (bad input: InputError before anything runs), runs them, writes results.csv (and the
+/// plot when the file asks for one). A diverged case is a result, not a failure.
+SweepSummary RunSweep(const Sweep& sweep, const SweepOptions& opt, const std::atomic<int>* stop);
+
+}  // namespace xquad

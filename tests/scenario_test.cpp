@@ -1,0 +1,144 @@
+#include "scenario/scenario.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "scenario/input_error.h"
+
+namespace xquad {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+const std::string kSource = XQUAD_SOURCE_DIR;
+
+// A scenario file in a fresh temporary folder.
+std::string WriteScenario(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / "xquad_scenario_test";
+  fs::create_directories(dir);
+  const fs::path p = dir / name;
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+std::string ErrorOf(const std::string& path, const std::vector<Override>& sets = {}) {
+  try {
+    LoadScenario(path, sets);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(Scenario, LoadsEveryShippedScenarioFile) {
+  int loaded = 0;
+  for (const auto& e : fs::directory_iterator(kSource + "/scenarios/paper")) {
+    const Scenario s = LoadScenario(e.path().string(), {});
+    EXPECT_EQ(s.physics.translation, Translation::kLocked) << e.path();
+    EXPECT_EQ(s.controller.type, ControllerType::kPd) << e.path();
+    EXPECT_EQ(s.model.mass_kg, 1.05) << e.path();
+    ++loaded;
+  }
+  EXPECT_EQ(loaded, 4);
+}
+
+TEST(Scenario, PaperFilesHoldThePapersFourCases) {
+  const std::pair<const char*, Waveform> cases[] = {{"constant", Waveform::kConstant},
+                                                    {"sine", Waveform::kSine},
+                                                    {"sawtooth", Waveform::kSawtooth},
+                                                    {"square", Waveform::kSquare}};
+  for (const auto& [name, wave] : cases) {
+    const Scenario s = LoadScenario(kSource + "/scenarios/paper/" + name + ".yaml", {});
+    EXPECT_EQ(s.disturbance.waveform, wave);
+    EXPECT_EQ(s.disturbance.amplitude_N, 0.2);
+    EXPECT_EQ(s.disturbance.offset_m[1], 0.190);
+    EXPECT_EQ(s.duration_s, 15.0);
+  }
+}
+
+TEST(Scenario, EmbeddedDefaultIsThePapersSineCase) {
+  const Scenario s = LoadScenario("", {});
+  EXPECT_EQ(s.disturbance.waveform, Waveform::kSine);
+  EXPECT_EQ(s.name, "default");
+  EXPECT_EQ(s.model.kt_Ns2, 3.122e-6);
+}
+
+TEST(Scenario, SetReachesNestedKeysAndParsesYaml) {
+  const Scenario s = LoadScenario("", {{"controller.roll.kp", "0.5"},
+                                       {"disturbance.offset_m", "[0.05, 0.2]"},
+                                       {"physics.translation", "free"},
+                                       {"initial.roll_rad", "1e-2"}});
+  EXPECT_EQ(s.controller.gains.roll.kp, 0.5);
+  EXPECT_EQ(s.controller.gains.roll.kd, 0.036);  // siblings keep their values
+  EXPECT_EQ(s.disturbance.offset_m[0], 0.05);
+  EXPECT_EQ(s.physics.translation, Translation::kFree);
+  EXPECT_EQ(s.initial.roll_rad, 0.01);
+}
+
+TEST(Scenario, SetOfAModelKeyOverridesTheModelFile) {
+  const Scenario s = LoadScenario(kSource + "/scenarios/paper/sine.yaml", {{"model.mass_kg", "2.0"}});
+  EXPECT_EQ(s.model.mass_kg, 2.0);
+  EXPECT_EQ(s.model.arm_m, 0.270);  // the rest still from models/tamami2014.yaml
+}
+
+TEST(Scenario, InlineModelIsAccepted) {
+  const std::string p = WriteScenario("inline.yaml", "name: inline\nmodel:\n  mass_kg: 1.5\n  arm_m: 0.3\n");
+  const Scenario s = LoadScenario(p, {});
+  EXPECT_EQ(s.model.mass_kg, 1.5);
+  EXPECT_EQ(s.model.arm_m, 0.3);
+  EXPECT_EQ(s.model_file, "");
+}
+
+TEST(Scenario, UnknownKeyNamesFileLineColumnAndSuggests) {
+  const std::string p = WriteScenario("typo.yaml", "name: typo\ncontroller:\n  roll: {kp: 0.1, kdd: 0.2}\n");
+  const std::string err = ErrorOf(p);
+  EXPECT_THAT(err, HasSubstr(p + ":3:"));
+  EXPECT_THAT(err, HasSubstr("controller.roll.kdd: unknown key (did you mean 'kd'?)"));
+}
+
+TEST(Scenario, WrongTypeNamesTheKeyAndWhatIsExpected) {
+  const std::string p = WriteScenario("type.yaml", "name: t\nphysics:\n  dt_s: fast\n");
+  const std::string err = ErrorOf(p);
+  EXPECT_THAT(err, HasSubstr(p + ":3:9: physics.dt_s: expected a number, got 'fast'"));
+}
+
+TEST(Scenario, ImpossibleValueIsAnError) {
+  EXPECT_THAT(ErrorOf("", {{"physics.dt_s", "-0.001"}}), HasSubstr("--set: physics.dt_s: must be > 0"));
+  EXPECT_THAT(ErrorOf("", {{"model.inertia_kgm2", "[0.01, 0, 0.04]"}}),
+              HasSubstr("--set: model.inertia_kgm2[1]: must be > 0"));
+  EXPECT_THAT(ErrorOf("", {{"disturbance.waveform", "triangle"}}),
+              HasSubstr("expected one of none, constant, sine, sawtooth, square, pulse, got 'triangle'"));
+  EXPECT_THAT(ErrorOf("", {{"duration_s", "1.0005"}}), HasSubstr("whole number of physics steps"));
+}
+
+TEST(Scenario, ErrorsInTheModelFileNameTheModelFile) {
+  const std::string model = WriteScenario("bad_model.yaml", "mass_kg: 1.0\narm_m: -0.2\n");
+  const std::string p = WriteScenario("uses_bad_model.yaml", "name: m\nmodel: bad_model.yaml\n");
+  EXPECT_THAT(ErrorOf(p), HasSubstr(model + ":2:8: model.arm_m: must be > 0"));
+}
+
+TEST(Scenario, MissingModelFileIsAnError) {
+  const std::string p = WriteScenario("no_model.yaml", "name: m\nmodel: nowhere.yaml\n");
+  EXPECT_THAT(ErrorOf(p), HasSubstr(p + ":2:8: model: no model file 'nowhere.yaml'"));
+}
+
+TEST(Scenario, SetIntoAValueIsAnError) {
+  EXPECT_THAT(ErrorOf("", {{"duration_s.x", "1"}}), HasSubstr("duration_s holds a value, not a map"));
+}
+
+TEST(Scenario, ResolvedJsonLoadsBackToTheSameScenario) {
+  const Scenario s = LoadScenario(kSource + "/scenarios/paper/square.yaml", {{"controller.roll.kp", "0.11"}});
+  nlohmann::ordered_json j = ScenarioToJson(s);
+  j.erase("model_file");  // a record of where the model came from, not a scenario key
+  const std::string p = WriteScenario("resolved.yaml", j.dump());  // JSON is YAML
+  nlohmann::ordered_json back = ScenarioToJson(LoadScenario(p, {}));
+  back.erase("model_file");
+  EXPECT_EQ(back.dump(), j.dump());
+}
+
+}  // namespace
+}  // namespace xquad

@@ -1,0 +1,159 @@
+#include "sim/simulation.h"
+
+#include <cmath>
+#include <complex>
+#include <csignal>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+namespace xquad {
+namespace {
+
+const std::string kSource = XQUAD_SOURCE_DIR;
+
+// Keeps every logged row.
+class RecordingSink final : public LogSink {
+ public:
+  void Write(const LogRow& row) override { rows.push_back(row); }
+  std::vector<LogRow> rows;
+};
+
+Scenario Paper(const std::string& name, std::vector<Override> sets = {}) {
+  return LoadScenario(kSource + "/scenarios/paper/" + name + ".yaml", sets);
+}
+
+// The PD fixed point under the constant load: KP φ = -A Loye cos φ (SPEC §1), by Newton's method.
+double ConstantCaseEquilibriumRad(double kp, double a_loye) {
+  double phi = 0.0;
+  for (int i = 0; i < 50; ++i) phi -= (kp * phi + a_loye * std::cos(phi)) / (kp - a_loye * std::sin(phi));
+  return phi;
+}
+
+TEST(Simulation, HoverWithoutDisturbanceStaysLevelAndAtAltitude) {
+  const Scenario s = Paper("sine", {{"disturbance.waveform", "none"}, {"physics.translation", "free"},
+                                    {"duration_s", "10"}});
+  RecordingSink sink;
+  const RunResult r = Simulate(s, &sink);
+  ASSERT_EQ(r.status, RunStatus::kOk);
+  double max_att = 0.0, max_dz = 0.0;
+  for (const LogRow& row : sink.rows) {
+    max_att = std::max({max_att, std::abs(row.attitude.roll_rad), std::abs(row.attitude.pitch_rad),
+                        std::abs(row.attitude.yaw_rad)});
+    max_dz = std::max(max_dz, std::abs(row.p_WB_W.z()));
+  }
+  EXPECT_LT(max_att, 1e-9);  // the issue's bound: only rounding may move a balanced hover
+  EXPECT_LT(max_dz, 1e-3);   // 1 mm: the altitude hold absorbs the rounding of m g
+  EXPECT_EQ(sink.rows.size(), 10001u);
+}
+
+TEST(Simulation, ConstantDisturbanceSettlesAtThePdFixedPoint) {
+  const Scenario s = Paper("constant");
+  RecordingSink sink;
+  ASSERT_EQ(Simulate(s, &sink).status, RunStatus::kOk);
+  const double a_loye = s.disturbance.amplitude_N * s.disturbance.offset_m[1];
+  const double phi_eq = ConstantCaseEquilibriumRad(s.controller.gains.roll.kp, a_loye);
+  EXPECT_NEAR(phi_eq, -0.3658, 5e-5);  // SPEC §1's number, to its four digits
+  // The transient decays as exp(-ζ ω_n t) = exp(-1.5 t): 2e-10 after 15 s; the equilibrium itself
+  // does not depend on the integrator, so 1e-6 (the issue's tolerance) holds with a wide margin.
+  EXPECT_NEAR(sink.rows.back().attitude.roll_rad, phi_eq, 1e-6);
+}
+
+TEST(Simulation, SineDisturbanceAmplitudeMatchesTheForcedResponse) {
+  const Scenario s = Paper("sine");
+  RecordingSink sink;
+  ASSERT_EQ(Simulate(s, &sink).status, RunStatus::kOk);
+  double peak = 0.0;
+  for (const LogRow& row : sink.rows) {
+    if (row.t_s >= 10.0) peak = std::max(peak, std::abs(row.attitude.roll_rad));
+  }
+  // Linear closed form A Loye / |KP - I ω² + j KD ω| = 0.409 rad; the cos φ lever arm lowers the
+  // nonlinear peak by ~2.3% to 0.3997 rad (issue 2). ±0.5% covers dt = 1 ms's first-order error.
+  const double w = 2.0 * M_PI * s.disturbance.frequency_Hz;
+  const double ixx = s.model.inertia_kgm2[0];
+  const double linear = s.disturbance.amplitude_N * s.disturbance.offset_m[1] /
+                        std::abs(std::complex<double>(s.controller.gains.roll.kp - ixx * w * w,
+                                                      s.controller.gains.roll.kd * w));
+  EXPECT_NEAR(linear, 0.409, 5e-4);
+  EXPECT_NEAR(peak, 0.3997, 0.005 * 0.3997);
+  EXPECT_LT(peak, linear);
+}
+
+TEST(Simulation, LockedTranslationGivesTheSameRollAsFreeTranslation) {
+  RecordingSink locked, free_flight;
+  ASSERT_EQ(Simulate(Paper("square"), &locked).status, RunStatus::kOk);
+  ASSERT_EQ(Simulate(Paper("square", {{"physics.translation", "free"}}), &free_flight).status, RunStatus::kOk);
+  ASSERT_EQ(locked.rows.size(), free_flight.rows.size());
+  double max_diff = 0.0;
+  for (size_t k = 0; k < locked.rows.size(); ++k) {
+    max_diff = std::max(max_diff, std::abs(locked.rows[k].attitude.roll_rad - free_flight.rows[k].attitude.roll_rad));
+  }
+  // Same torques; only the collective thrust differs, and with it the rounding of r × F of the four
+  // rotors (~1e-16 N m each step) — far below 1e-9 rad after 15 000 steps.
+  EXPECT_LT(max_diff, 1e-9);
+  EXPECT_NE(free_flight.rows.back().p_WB_W, Eigen::Vector3d::Zero());  // and the free body did move
+}
+
+TEST(Simulation, SameScenarioGivesTheSameBitsAlsoAcrossThreads) {
+  const Scenario s = Paper("sawtooth", {{"sensors.gyro_noise_radps", "0.01"}, {"seed", "42"}});
+  RecordingSink a, b, c;
+  Simulate(s, &a);
+  std::thread t1([&] { Simulate(s, &b); });
+  std::thread t2([&] { Simulate(s, &c); });
+  t1.join();
+  t2.join();
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  for (size_t k = 0; k < a.rows.size(); ++k) {
+    ASSERT_EQ(a.rows[k].attitude.roll_rad, b.rows[k].attitude.roll_rad) << k;
+    ASSERT_EQ(a.rows[k].w_radps, c.rows[k].w_radps) << k;
+  }
+}
+
+TEST(Simulation, SeedChangesTheNoiseAndOnlyThat) {
+  RecordingSink a, b;
+  Simulate(Paper("sine", {{"sensors.gyro_noise_radps", "0.01"}, {"seed", "1"}}), &a);
+  Simulate(Paper("sine", {{"sensors.gyro_noise_radps", "0.01"}, {"seed", "2"}}), &b);
+  EXPECT_NE(a.rows.back().attitude.roll_rad, b.rows.back().attitude.roll_rad);
+  EXPECT_NEAR(a.rows.back().attitude.roll_rad, b.rows.back().attitude.roll_rad, 0.01);  // same physics
+}
+
+TEST(Simulation, LogEveryKeepsEveryNthStep) {
+  RecordingSink sink;
+  const RunResult r = Simulate(Paper("sine", {{"output.log_every", "10"}, {"duration_s", "1"}}), &sink);
+  EXPECT_EQ(r.steps, 1000);
+  ASSERT_EQ(sink.rows.size(), 101u);
+  EXPECT_DOUBLE_EQ(sink.rows[1].t_s, 0.01);
+}
+
+TEST(Simulation, ControlRateHoldsTheCommandBetweenUpdates) {
+  RecordingSink sink;
+  Simulate(Paper("sine", {{"controller.rate_Hz", "100"}, {"duration_s", "0.1"}}), &sink);
+  for (size_t k = 1; k < sink.rows.size(); ++k) {
+    if (k % 10 != 0) {
+      EXPECT_EQ(sink.rows[k].cmd.tau_B, sink.rows[k - 1].cmd.tau_B) << k;
+    }
+  }
+  EXPECT_NE(sink.rows[10].cmd.tau_B, sink.rows[9].cmd.tau_B);
+}
+
+TEST(Simulation, UnstableGainsDivergeWithAMessage) {
+  // Negative rate feedback: p grows until it passes SPEC §8's 1000 rad/s.
+  RecordingSink sink;
+  const RunResult r = Simulate(Paper("constant", {{"controller.roll.kd", "-1"}}), &sink);
+  EXPECT_EQ(r.status, RunStatus::kDiverged);
+  EXPECT_NE(r.message.find("diverged at t = "), std::string::npos);
+  EXPECT_LT(r.steps, 15000);
+  EXPECT_EQ(sink.rows.size(), static_cast<size_t>(r.steps + 1));  // the log runs up to the bad step
+}
+
+TEST(Simulation, StopRequestEndsAtAStepBoundary) {
+  std::atomic<int> stop{SIGINT};
+  RecordingSink sink;
+  const RunResult r = Simulate(Paper("sine"), &sink, &stop);
+  EXPECT_EQ(r.status, RunStatus::kInterrupted);
+  EXPECT_EQ(r.steps, 0);
+  EXPECT_EQ(sink.rows.size(), 1u);
+}
+
+}  // namespace
+}  // namespace xquad
