@@ -14,6 +14,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(Threads REQUIRED)
 
 # Debian's BulletConfig-float64.cmake is broken; pkg-config carries BT_USE_DOUBLE_PRECISION
 # together with the -float64 libraries, so the two can never be mixed.
@@ -38,6 +39,13 @@ add_library(xquad_core
   src/validate/validate.cpp
   src/control/pd.cpp
   src/control/afc.cpp
+  src/paper/paper_reproduction.cpp
+  src/paper/paper_figures.cpp
+  src/sweep/sweep.cpp
+  src/sim/parallel_for.cpp
+  src/io/gnuplot.cpp
+  src/cli/paper_command.cpp
+  src/cli/sweep_command.cpp
   src/disturbance/disturbance.cpp
   src/scenario/scenario.cpp
   src/scenario/yaml_tree.cpp
@@ -50,11 +58,12 @@ add_library(xquad_core
   src/cli/validate_command.cpp
 )
 target_include_directories(xquad_core PUBLIC src ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_compile_definitions(xquad_core PRIVATE XQUAD_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
+target_compile_definitions(xquad_core PRIVATE XQUAD_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models"
+                                              XQUAD_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 target_compile_options(xquad_core PRIVATE ${XQUAD_WARNINGS})
 target_link_libraries(xquad_core
   PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt
-  PRIVATE bullet_float64)
+  PRIVATE bullet_float64 Threads::Threads)
 
 add_executable(xquad src/cli/main.cpp)
 target_compile_options(xquad PRIVATE ${XQUAD_WARNINGS})

@@ -33,3 +33,9 @@ add_test(NAME cli.unknown_key_exits_2
 # Cross-validation of the paper's sine case must pass (SPEC §5).
 add_test(NAME cli.validate_sine
   COMMAND xquad validate ${PROJECT_SOURCE_DIR}/scenarios/paper/sine.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/validate_sine -q)
+# CLI behaviour: exit codes, nothing written on bad input, determinism, signals (tests/cli_smoke.sh).
+foreach(check bad_input_writes_nothing failed_run_keeps_previous_results same_bytes_twice diverged_exits_3
+              interrupt_exits_130 terminate_exits_143)
+  add_test(NAME cli.${check}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_smoke.sh ${check} $<TARGET_FILE:xquad> ${CMAKE_CURRENT_BINARY_DIR}/cli_${check})
+endforeach()

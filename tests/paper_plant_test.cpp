@@ -1,1 +1,107 @@
+#include "plant/paper_plant.h"
+
+#include <cmath>
+
 #include <gtest/gtest.h>
+
+#include "model/attitude.h"
+#include "plant/rigid_plant.h"
+#include "scenario/scenario.h"
+#include "validate/validate.h"
+
+namespace xquad {
+namespace {
+
+constexpr double kDt = 1e-3;  // [s]
+
+Airframe Asymmetric() {
+  Airframe a;
+  a.inertia_kgm2 = {0.01, 0.02, 0.03};
+  return a;
+}
+
+PlantInput NoLoads() {
+  PlantInput in;
+  in.w_radps.fill(0.0);
+  return in;
+}
+
+TEST(PaperPlant, PureRollMatchesRigid) {
+  // About one body axis the Euler rate is the body rate and the coupling terms vanish: eq. 10 is exact.
+  const Airframe a;  // Table 1
+  RigidPlant rigid(a, Translation::kLocked);
+  PaperPlant paper(a, Translation::kLocked);
+  RigidState s;
+  s.q_WB = QuaternionFromEuler({0.1, 0.0, 0.0});
+  s.w_WB_B = Eigen::Vector3d(0.4, 0.0, 0.0);
+  rigid.Reset(s);
+  paper.Reset(s);
+  PlantInput in;
+  in.w_radps.fill(HoverSpeedRadps(a));
+  in.f_dist = Eigen::Vector3d(0.0, 0.0, -0.2);  // the paper's disturbance: at +y, rolls only
+  in.p_dist_B = Eigen::Vector3d(0.0, 0.19, 0.0);
+  for (int k = 0; k < 2000; ++k) {
+    rigid.Step(in, kDt);
+    paper.Step(in, kDt);
+  }
+  // Same ODE, same RK4: they differ by rounding only (2000 steps of ~1e-16).
+  EXPECT_LT(rigid.state().q_WB.angularDistance(paper.state().q_WB), 1e-12);
+  EXPECT_LT((rigid.state().w_WB_B - paper.state().w_WB_B).norm(), 1e-12);
+}
+
+TEST(PaperPlant, CouplingTermsFollowEq10) {
+  // Zero torque, all three rates: the first step's rate change is h (I_j - I_k) ω_j ω_k / I_i, up to O(h²).
+  const Airframe a = Asymmetric();
+  PaperPlant plant(a, Translation::kLocked);
+  RigidState s;
+  s.w_WB_B = Eigen::Vector3d(0.3, 0.4, 0.5);
+  plant.Reset(s);
+  const double h = 1e-5;
+  plant.Step(NoLoads(), h);
+  const double Ixx = a.inertia_kgm2[0], Iyy = a.inertia_kgm2[1], Izz = a.inertia_kgm2[2];
+  const Eigen::Vector3d expected(h * (Iyy - Izz) * 0.4 * 0.5 / Ixx, h * (Izz - Ixx) * 0.3 * 0.5 / Iyy,
+                                 h * (Ixx - Iyy) * 0.3 * 0.4 / Izz);
+  const Eigen::Vector3d change = plant.state().w_WB_B - s.w_WB_B;
+  // Second-order term ~ h² |ω|³ ≈ 1e-10 against a change of ~1e-5: 1e-4 relative is ample.
+  EXPECT_LT((change - expected).norm(), 1e-4 * expected.norm());
+}
+
+TEST(PaperPlant, ReportsEulerRatesAsBodyRates) {
+  const Airframe a = Asymmetric();
+  PaperPlant plant(a, Translation::kLocked);
+  RigidState s;
+  s.q_WB = QuaternionFromEuler({0.2, -0.1, 0.3});
+  s.w_WB_B = Eigen::Vector3d(0.3, 0.4, 0.5);
+  plant.Reset(s);
+  // Angles in and out through the quaternion: a round trip, rounding only.
+  EXPECT_LT(plant.state().q_WB.angularDistance(s.q_WB), 1e-12);
+  EXPECT_EQ(plant.state().w_WB_B, s.w_WB_B);  // the Euler rates are published as they are
+}
+
+// The paper's sine case with all three axes moving, every amplitude scaled by `scale`: initial roll, pitch
+// and yaw rate, and the disturbance, whose offset has both components non-zero.
+Scenario ThreeAxis(double scale) {
+  Scenario s = LoadScenario(XQUAD_SOURCE_DIR "/scenarios/paper/sine.yaml", {});
+  s.duration_s = 5.0;
+  s.initial.roll_rad = 0.2 * scale;
+  s.initial.pitch_rad = -0.15 * scale;
+  s.initial.r_radps = 0.3 * scale;
+  s.disturbance.amplitude_N = 0.2 * scale;
+  s.disturbance.offset_m = {0.1, 0.19};
+  return s;
+}
+
+double MaxAngleDiff(const TrajectoryDiff& d) { return std::max({d.angle_rad[0], d.angle_rad[1], d.angle_rad[2]}); }
+
+TEST(PaperPlant, ErrorIsSecondOrderInAngle) {
+  // Euler rates differ from body rates by O(angle · rate) and the coupling terms are O(rate²): with every
+  // amplitude halved the paper-vs-rigid difference falls by 4. The paper's pure-roll cases cannot show it.
+  const double e_full = MaxAngleDiff(ComparePlants(ThreeAxis(0.5), PlantKind::kPaper, PlantKind::kRigid));
+  const double e_half = MaxAngleDiff(ComparePlants(ThreeAxis(0.25), PlantKind::kPaper, PlantKind::kRigid));
+  ASSERT_GT(e_half, 1e-6);  // a real modelling difference, far above rounding
+  // The next term is third order: the ratio is 4 (1 + O(amplitude)), amplitudes ≤ 0.1 rad here.
+  EXPECT_NEAR(e_full / e_half, 4.0, 0.4);
+}
+
+}  // namespace
+}  // namespace xquad

@@ -7,7 +7,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/paper_command.h"
 #include "cli/run_command.h"
+#include "cli/sweep_command.h"
 #include "cli/validate_command.h"
 #include "scenario/input_error.h"
 #include "xquad/version.h"
@@ -36,6 +38,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--plant", run.plant, "Plant model, overrides physics.plant")
       ->check(CLI::IsMember({"bullet", "rigid", "paper"}));
   run_cmd->add_option("--set", run.sets, "Override a scenario key: key.path=value (value parsed as YAML)")
+      ->allow_extra_args(false)  // one key=value per --set, so a positional after it stays positional
       ->take_all();
   run_cmd->add_flag("-q,--quiet", run.quiet, "No summary line on stderr");
 
@@ -45,20 +48,38 @@ int main(int argc, char** argv) {
   validate_cmd->add_option("scenario", validate.scenario_path, "Scenario YAML")->required()->check(CLI::ExistingFile);
   validate_cmd->add_option("--out", validate.out_dir, "Result folder (default: results/<scenario name>/validation)");
   validate_cmd->add_option("--set", validate.sets, "Override a scenario key: key.path=value (value parsed as YAML)")
+      ->allow_extra_args(false)  // one key=value per --set, so a positional after it stays positional
       ->take_all();
   validate_cmd->add_flag("-q,--quiet", validate.quiet, "No report on stdout");
+
+  PaperCommandOptions paper;
+  CLI::App* paper_cmd = app.add_subcommand(
+      "paper", "Regenerate the paper's section IV: paper_table.md/.csv and fig_*.png (16 runs + torque-form AFC)");
+  paper_cmd->add_option("--out", paper.out_dir, "Result folder")->capture_default_str();
+  paper_cmd->add_option("-j,--jobs", paper.jobs, "Runs at once (outputs are the same bytes whatever N)")
+      ->check(CLI::PositiveNumber);
+
+  SweepCommandOptions sweep;
+  CLI::App* sweep_cmd = app.add_subcommand("sweep", "Run every case of a sweep file: results.csv in case order");
+  sweep_cmd->add_option("sweep", sweep.sweep_path, "Sweep YAML (base, set, grid)")->required()->check(CLI::ExistingFile);
+  sweep_cmd->add_option("--out", sweep.out_dir, "Result folder (default: results/<sweep name>)");
+  sweep_cmd->add_option("-j,--jobs", sweep.jobs, "Cases at once (outputs are the same bytes whatever N)")
+      ->check(CLI::PositiveNumber);
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? kExitOk : kExitBadInput;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    std::fprintf(stderr, "error: %s\nRun with --help for more information.\n", e.what());
+    return kExitBadInput;
   }
 
   std::signal(SIGINT, OnStopSignal);
   std::signal(SIGTERM, OnStopSignal);
   try {
     if (run_cmd->parsed()) return RunCommand(run, &g_stop_signal);
+    if (paper_cmd->parsed()) return PaperCommand(paper, &g_stop_signal);
+    if (sweep_cmd->parsed()) return SweepCommand(sweep, &g_stop_signal);
     if (validate_cmd->parsed()) return ValidateCommand(validate, &g_stop_signal);
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());

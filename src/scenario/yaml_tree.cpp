@@ -77,6 +77,7 @@ void YamlTree::Set(const std::string& key_path, const std::string& yaml_value) {
     if (!next || next.IsNull()) {
       node[parts[i]] = YAML::Node(YAML::NodeType::Map);
       next = node[parts[i]];
+      sources_[walked] = kSetSource;  // a map --set created: errors about it point at --set
     } else if (!next.IsMap()) {
       throw InputError(fmt::format("error: --set: {}: {} holds a value, not a map of keys", key_path, walked));
     }

@@ -138,9 +138,10 @@ ValidationResult Validate(const Scenario& s, const std::atomic<int>* stop) {
                   std::all_of(r.order.begin(), r.order.end(),
                               [](const std::optional<double>& p) { return p && std::abs(*p - 1.0) <= kOrderBand; });
 
-  // Tolerance at dt: one step's worth of change at the fastest rate (README, "Cross-validation").
-  r.angle_tol_rad = dt * r.peak_rate_radps;
-  r.rate_tol_radps = dt * r.peak_accel_radps2;
+  // Tolerance at dt: one step's worth of change at the fastest rate (README, "Cross-validation"), never
+  // below the rounding floor (a body at rest has no rate to scale by).
+  r.angle_tol_rad = std::max(dt * r.peak_rate_radps, kRoundingFloorRad);
+  r.rate_tol_radps = std::max(dt * r.peak_accel_radps2, kRoundingFloorRad);
   const TrajectoryDiff& d0 = r.levels[0].bullet_vs_rigid;
   r.within_tolerance = MaxOf(d0.angle_rad) <= r.angle_tol_rad && MaxOf(d0.rate_radps) <= r.rate_tol_radps;
   r.passed = r.status == RunStatus::kOk && r.within_tolerance && r.first_order;

@@ -48,7 +48,7 @@ struct ValidationResult {
   bool passed = false;              ///< status ok, within tolerance and first order
 };
 
-/// Difference below which two runs agree to rounding and no order can be observed [rad].
+/// Difference below which two runs agree to rounding and no order can be observed [rad, or rad/s for rates].
 inline constexpr double kRoundingFloorRad = 1e-9;
 /// Accepted distance of the observed order from 1.
 inline constexpr double kOrderBand = 0.3;

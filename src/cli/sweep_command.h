@@ -1,0 +1,19 @@
+#pragma once
+// `xquad sweep SWEEP.yaml`: every case of a sweep, results.csv in case order (SPEC §8).
+
+#include <atomic>
+#include <string>
+
+namespace xquad {
+
+struct SweepCommandOptions {
+  std::string sweep_path;
+  std::string out_dir;  ///< empty: results/<sweep name>
+  int jobs = 1;
+};
+
+/// Runs the sweep; returns the exit code (0 also when cases diverged: that is a result; 128 + signal when
+/// stopped). Throws InputError on bad input before anything runs.
+int SweepCommand(const SweepCommandOptions& opt, const std::atomic<int>* stop);
+
+}  // namespace xquad
