@@ -12,6 +12,10 @@ set(XQUAD_TESTS
   scenario_test
   simulation_test
   csv_test
+  step_loop_alloc_test
+  afc_test
+  paper_reproduction_test
+  sweep_test
   rigid_plant_test
   paper_plant_test
   validate_test
@@ -23,6 +27,7 @@ foreach(t ${XQUAD_TESTS})
   target_compile_definitions(${t} PRIVATE XQUAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60)
 endforeach()
+target_link_libraries(step_loop_alloc_test PRIVATE bullet_float64)  # to hook Bullet's allocator
 
 # CLI smoke tests: the binary itself.
 add_test(NAME cli.help COMMAND xquad --help)
