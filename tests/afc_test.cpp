@@ -60,7 +60,7 @@ TEST(TorqueAfc, GainZeroIsBitForBitPd) {
 }
 
 // Eqs. 19-23 on one step, worked by hand. Airframe chosen for round numbers: kt L = 1e-6 · 0.25 = 2.5e-7 N m s²,
-// I = 0.01 kg m², so I / (kt L) = 40000 s²... and the square roots come out whole. Csens 0.5, dt 1 ms.
+// I = 0.01 kg m², so I / (kt L) = 40000 and the square roots come out whole. Csens 0.5, dt 1 ms.
 //   Step 0: no previous rate: w_afc = 0.
 //   Step 1: p = 0.00226, q = -0.00026 rad/s (from 0)  -> γ = (2.26, -0.26) rad/s²           (eq. 19)
 //           previous applied speeds (1010, 1000, 990, 1000) -> W_roll = 20, W_pitch = -20    (eq. 20)

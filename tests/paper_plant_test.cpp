@@ -62,7 +62,7 @@ TEST(PaperPlant, CouplingTermsFollowEq10) {
   const Eigen::Vector3d expected(h * (Iyy - Izz) * 0.4 * 0.5 / Ixx, h * (Izz - Ixx) * 0.3 * 0.5 / Iyy,
                                  h * (Ixx - Iyy) * 0.3 * 0.4 / Izz);
   const Eigen::Vector3d change = plant.state().w_WB_B - s.w_WB_B;
-  // Second-order term ~ h² |ω|³ ≈ 1e-10 against a change of ~1e-5: 1e-4 relative is ample.
+  // Second-order term ~ h² |ω|³ ≈ 1e-11 against a change of ~1e-6: 1e-4 relative is ample.
   EXPECT_LT((change - expected).norm(), 1e-4 * expected.norm());
 }
 
@@ -96,10 +96,11 @@ double MaxAngleDiff(const TrajectoryDiff& d) { return std::max({d.angle_rad[0], 
 TEST(PaperPlant, ErrorIsSecondOrderInAngle) {
   // Euler rates differ from body rates by O(angle · rate) and the coupling terms are O(rate²): with every
   // amplitude halved the paper-vs-rigid difference falls by 4. The paper's pure-roll cases cannot show it.
-  const double e_full = MaxAngleDiff(ComparePlants(ThreeAxis(0.5), PlantKind::kPaper, PlantKind::kRigid));
-  const double e_half = MaxAngleDiff(ComparePlants(ThreeAxis(0.25), PlantKind::kPaper, PlantKind::kRigid));
+  const double e_full = MaxAngleDiff(ComparePlants(ThreeAxis(0.25), PlantKind::kPaper, PlantKind::kRigid));
+  const double e_half = MaxAngleDiff(ComparePlants(ThreeAxis(0.125), PlantKind::kPaper, PlantKind::kRigid));
   ASSERT_GT(e_half, 1e-6);  // a real modelling difference, far above rounding
-  // The next term is third order: the ratio is 4 (1 + O(amplitude)), amplitudes ≤ 0.1 rad here.
+  // The next term is third order, so the ratio is 4 (1 + O(amplitude)); at these amplitudes (≤ 0.05 rad)
+  // that excess is a few % (the ratio runs 5.1, 4.3, 4.1 as the scale halves from 1): ±10 %.
   EXPECT_NEAR(e_full / e_half, 4.0, 0.4);
 }
 

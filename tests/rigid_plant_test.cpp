@@ -143,7 +143,7 @@ TEST(RigidPlant, OffsetForceTorqueIsRxF) {
   const double h = 1e-5;
   plant.Step(in, h);
   const Eigen::Vector3d expected = InertiaMatrix(a).inverse() * in.p_dist_B.cross(in.f_dist) * h;
-  // The attitude turns by ~h² α / 2 ≈ 1e-9 rad within the step, so the torque changes by that relative amount.
+  // The attitude turns by h² α / 2 ≈ 2e-10 rad within the step, so the torque changes by that relative amount.
   EXPECT_LT((plant.state().w_WB_B - expected).norm(), 1e-8 * expected.norm());
   EXPECT_LT(expected.x(), 0.0);  // the force at +y pushes the left side down: negative roll rate (SPEC §1)
 }

@@ -16,7 +16,9 @@ Scenario PaperCase(const std::string& name, const std::vector<Override>& overrid
 // The paper's sine case under PD at dt = 2, 1, 0.5 ms, computed once for the tests below.
 class SineAt2ms : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { result_ = new ValidationResult(Validate(PaperCase("sine", {{"physics.dt_s", "0.002"}}))); }
+  static void SetUpTestSuite() {
+    result_ = new ValidationResult(Validate(PaperCase("sine", {{"physics.dt_s", "0.002"}})));
+  }
   static void TearDownTestSuite() {
     delete result_;
     result_ = nullptr;
@@ -37,7 +39,7 @@ TEST_F(SineAt2ms, BulletVsRigidHalvesWithDt) {
 
 TEST_F(SineAt2ms, BulletVsRigidSmallAtHalfMs) {
   ASSERT_DOUBLE_EQ(result_->levels[2].dt_s, 0.0005);
-  // Issue 3's bound at 0.5 ms; first-order theory for this loop gives ~0.62 dt ≈ 3e-4 rad.
+  // Issue 3's bound at 0.5 ms; the linearised loop predicts 0.64 dt ≈ 3.2e-4 rad.
   EXPECT_LT(RollDiff(2), 2e-3);
 }
 

@@ -322,6 +322,7 @@ SweepSummary RunSweep(const Sweep& sweep, const SweepOptions& opt, const std::at
     if (opt.progress) {
       const std::lock_guard<std::mutex> lock(progress_mutex);
       ++done;
+      if (done != n && done % std::max<long long>(1, n / 20) != 0) return;  // about 20 updates
       std::fprintf(stderr, "\rsweep %s: %lld/%lld cases done%s", sweep.name.c_str(), done, n, done == n ? "\n" : "");
       std::fflush(stderr);
     }

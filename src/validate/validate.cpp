@@ -50,7 +50,7 @@ TrajectoryDiff Diff(const Trajectory& a, const Trajectory& b) {
     const Sample& x = a.samples[k];
     const Sample& y = b.samples[k];
     for (int i = 0; i < 3; ++i) {
-      const double da = i == 2 ? WrapAngle(x.rpy_rad[i] - y.rpy_rad[i]) : x.rpy_rad[i] - y.rpy_rad[i];
+      const double da = WrapAngle(x.rpy_rad[i] - y.rpy_rad[i]);  // roll and yaw wrap at ±π
       d.angle_rad[i] = std::max(d.angle_rad[i], std::abs(da));
       d.rate_radps[i] = std::max(d.rate_radps[i], std::abs(x.w_WB_B[i] - y.w_WB_B[i]));
     }
@@ -108,7 +108,9 @@ ValidationResult Validate(const Scenario& s, const std::atomic<int>* stop) {
     const Sample& x = rigid.samples[k];
     for (int i = 0; i < 3; ++i) peak[i] = std::max(peak[i], std::abs(x.rpy_rad[i]));
     r.peak_rate_radps = std::max(r.peak_rate_radps, x.w_WB_B.norm());
-    if (k > 0) r.peak_accel_radps2 = std::max(r.peak_accel_radps2, (x.w_WB_B - rigid.samples[k - 1].w_WB_B).norm() / dt);
+    if (k == 0) continue;
+    const double accel = (x.w_WB_B - rigid.samples[k - 1].w_WB_B).norm() / dt;
+    r.peak_accel_radps2 = std::max(r.peak_accel_radps2, accel);
   }
   r.axis = static_cast<int>(std::max_element(peak.begin(), peak.end()) - peak.begin());
   r.axis_peak_rad = peak[r.axis];
@@ -182,8 +184,8 @@ nlohmann::ordered_json ValidationJson(const Scenario& s, const ValidationResult&
 
 std::string ValidationReport(const Scenario& s, const ValidationResult& r) {
   std::string md = fmt::format("# Cross-validation: {}\n\n", s.name);
-  md += fmt::format("dt = {} s, {} s simulated; the axis that moves most is {} (peak {:.4f} rad).\n\n", s.physics.dt_s,
-                    s.duration_s, AxisName(r.axis), r.axis_peak_rad);
+  md += fmt::format("dt = {} s, {} s simulated; the axis that moves most is {} (peak {:.4f} rad).\n\n",
+                    s.physics.dt_s, s.duration_s, AxisName(r.axis), r.axis_peak_rad);
   md += "| max abs difference | roll [rad] | pitch [rad] | yaw [rad] | p [rad/s] | q [rad/s] | r [rad/s] |\n";
   md += "|---|---|---|---|---|---|---|\n";
   md += DiffRow("bullet vs rigid", r.levels[0].bullet_vs_rigid);
@@ -193,14 +195,15 @@ std::string ValidationReport(const Scenario& s, const ValidationResult& r) {
   md += fmt::format("| dt [s] | bullet vs rigid, {} [rad] | observed order |\n|---|---|---|\n", AxisName(r.axis));
   for (int level = 0; level < 3; ++level) {
     const std::optional<double> p = level > 0 ? r.order[level - 1] : std::nullopt;
-    md += fmt::format("| {} | {:.3e} | {} |\n", r.levels[level].dt_s, r.levels[level].bullet_vs_rigid.angle_rad[r.axis],
-                      level == 0 ? "" : p ? fmt::format("{:.3f}", *p) : "n/a");
+    const std::string order = level == 0 ? "" : p ? fmt::format("{:.3f}", *p) : "n/a";
+    md += fmt::format("| {} | {:.3e} | {} |\n", r.levels[level].dt_s,
+                      r.levels[level].bullet_vs_rigid.angle_rad[r.axis], order);
   }
   md += fmt::format(
       "\nTolerance: bullet vs rigid at dt within dt·max|w_B| = {:.3e} rad on every angle and dt·max|dw_B/dt| = "
       "{:.3e} rad/s on every body rate (one step's worth of change at the fastest rate: the bias of a first-order "
-      "integrator), and the observed order within 1 ± {} (Bullet's integrator is first order). paper vs rigid is a "
-      "model difference, reported, not checked.\n\n",
+      "integrator under a stable loop; free tumbling accumulates more), and the observed order within 1 ± {} "
+      "(Bullet's integrator is first order). paper vs rigid is a model difference, reported, not checked.\n\n",
       r.angle_tol_rad, r.rate_tol_radps, kOrderBand);
   std::string verdict = r.passed ? "PASS" : "FAIL";
   if (r.status != RunStatus::kOk) verdict += fmt::format(" ({}: {})", RunStatusName(r.status), r.message);

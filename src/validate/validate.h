@@ -16,7 +16,7 @@ namespace xquad {
 
 /// Largest absolute difference between two runs, over every physics step.
 struct TrajectoryDiff {
-  std::array<double, 3> angle_rad{0.0, 0.0, 0.0};   ///< roll, pitch, yaw (yaw difference wrapped) [rad]
+  std::array<double, 3> angle_rad{0.0, 0.0, 0.0};   ///< roll, pitch, yaw, differences wrapped to (-π, π] [rad]
   std::array<double, 3> rate_radps{0.0, 0.0, 0.0};  ///< body rates p, q, r [rad/s]
 };
 
