@@ -38,6 +38,7 @@ add_library(xquad_core
   src/plant/paper_plant.cpp
   src/validate/validate.cpp
   src/control/pd.cpp
+  src/control/controller.cpp
   src/control/afc.cpp
   src/paper/paper_reproduction.cpp
   src/paper/paper_figures.cpp

@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "control/afc.h"
-#include "control/pd.h"
+#include "control/controller.h"
 #include "disturbance/disturbance.h"
 #include "model/airframe.h"
 #include "plant/plant.h"
@@ -25,11 +25,6 @@ inline constexpr std::pair<Translation, const char*> kTranslationNames[] = {{Tra
                                                                             {Translation::kFree, "free"}};
 constexpr const auto& EnumNames(Translation) { return kTranslationNames; }
 
-enum class ControllerType { kPd, kPdAfc };
-inline constexpr std::pair<ControllerType, const char*> kControllerTypeNames[] = {{ControllerType::kPd, "pd"},
-                                                                                  {ControllerType::kPdAfc, "pd_afc"}};
-constexpr const auto& EnumNames(ControllerType) { return kControllerTypeNames; }
-
 struct PhysicsConfig {
   PlantKind plant = PlantKind::kBullet;
   double dt_s = 0.001;                           ///< fixed physics step [s]
@@ -43,23 +38,6 @@ struct PhysicsConfig {
   }
 };
 
-struct ControllerConfig {
-  ControllerType type = ControllerType::kPd;
-  PdGains gains;
-  double rate_Hz = 0.0;  ///< control rate [Hz]; 0 = every physics step; lower holds the output between updates
-  AfcConfig afc;         ///< used when type is pd_afc
-
-  template <class Self, class F>
-  static void Fields(Self& s, F&& f) {
-    f("type", s.type);
-    f("roll", s.gains.roll);
-    f("pitch", s.gains.pitch);
-    f("yaw", s.gains.yaw);
-    f("altitude", s.gains.altitude);
-    f("rate_Hz", s.rate_Hz);
-    f("afc", s.afc);
-  }
-};
 
 /// Gyro imperfections, drawn from a std::mt19937_64 seeded by the scenario's seed.
 struct SensorsConfig {

@@ -7,8 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "control/afc.h"
-#include "control/pd.h"
+#include "control/controller.h"
 #include "disturbance/disturbance.h"
 #include "plant/plant.h"
 #include "plant/rotor_wrench.h"
@@ -21,6 +20,33 @@ constexpr double kDivergedRateRadps = 1000.0;  // SPEC §8: a body rate above th
 bool Finite(const RigidState& s) {
   return s.p_WB_W.allFinite() && s.v_WB_W.allFinite() && s.q_WB.coeffs().allFinite() && s.w_WB_B.allFinite();
 }
+
+// The gyro: true body rates plus bias and seeded white noise (SPEC §2); attitude and altitude are exact.
+class Gyro {
+ public:
+  Gyro(const SensorsConfig& c, std::uint64_t seed)
+      : noise_radps_(c.gyro_noise_radps),
+        bias_radps_(c.gyro_bias_radps[0], c.gyro_bias_radps[1], c.gyro_bias_radps[2]),
+        rng_(seed) {}
+
+  Measurement Measure(const RigidState& x, const Euler& att) {
+    Measurement m;
+    m.attitude = att;
+    m.w_WB_B = x.w_WB_B + bias_radps_;
+    if (noise_radps_ > 0.0) {
+      for (int i = 0; i < 3; ++i) m.w_WB_B[i] += noise_radps_ * unit_normal_(rng_);
+    }
+    m.z_m = x.p_WB_W.z();
+    m.vz_mps = x.v_WB_W.z();
+    return m;
+  }
+
+ private:
+  double noise_radps_;
+  Eigen::Vector3d bias_radps_;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> unit_normal_{0.0, 1.0};
+};
 
 RigidState InitialState(const InitialConfig& c) {
   RigidState s;
@@ -45,29 +71,17 @@ RunResult Simulate(const Scenario& s, LogSink* sink, const std::atomic<int>* sto
   const Airframe& a = s.model;
   const double dt = s.physics.dt_s;
   const long long n_steps = StepCount(s);
-  const bool free_flight = s.physics.translation == Translation::kFree;
-  const Mixer mixer(a);
   const std::unique_ptr<Plant> plant = MakePlant(s.physics.plant, a, s.physics.translation);
   plant->Reset(InitialState(s.initial));
 
+  // Control every physics step, or held over `control_period` steps when controller.rate_Hz is lower.
   const long long control_period =
       s.controller.rate_Hz > 0.0 ? std::max(1LL, std::llround(1.0 / (s.controller.rate_Hz * dt))) : 1;
+  AttitudeController controller(a, s.controller, s.physics.translation == Translation::kFree,
+                                static_cast<double>(control_period) * dt);
+  Gyro gyro(s.sensors, s.seed);
   const double motor_alpha = a.tau_motor_s > 0.0 ? 1.0 - std::exp(-dt / a.tau_motor_s) : 1.0;
-  std::mt19937_64 rng(s.seed);
-  std::normal_distribution<double> gyro_noise(0.0, 1.0);
-  const Eigen::Vector3d gyro_bias(s.sensors.gyro_bias_radps[0], s.sensors.gyro_bias_radps[1],
-                                  s.sensors.gyro_bias_radps[2]);
   const Reference ref;  // level attitude, z = 0 (SPEC §4)
-
-  // AFC (SPEC §4): one of the two forms, or none under plain PD.
-  enum class AfcMode { kNone, kPaper, kTorque };
-  const AfcMode afc_form = s.controller.type != ControllerType::kPdAfc ? AfcMode::kNone
-                           : s.controller.afc.form == AfcForm::kPaper  ? AfcMode::kPaper
-                                                                       : AfcMode::kTorque;
-  const double control_dt = static_cast<double>(control_period) * dt;
-  PaperAfc paper_afc(a, s.controller.afc.csens);
-  TorqueAfc torque_afc(a, s.controller.afc);
-  Eigen::Vector2d tau_est_err_sq{0.0, 0.0};
 
   RunResult result;
   result.hover_speed_radps = HoverSpeedRadps(a);
@@ -77,10 +91,11 @@ RunResult Simulate(const Scenario& s, LogSink* sink, const std::atomic<int>* sto
   e_pitch.reserve(n_steps + 1);
   e_yaw.reserve(n_steps + 1);
   double rotor_dev_sq = 0.0;
+  Eigen::Vector2d tau_est_err_sq{0.0, 0.0};
 
   PlantInput input;
-  input.w_radps.fill(result.hover_speed_radps);
-  RotorSpeeds w_cmd = input.w_radps;
+  input.w_radps.fill(result.hover_speed_radps);  // "applied" before the first step: hover
+  ControlOutput u;
   LogRow row;
   long long k = 0;
   for (;; ++k) {
@@ -89,44 +104,19 @@ RunResult Simulate(const Scenario& s, LogSink* sink, const std::atomic<int>* sto
     const Eigen::Matrix3d R_WB = x.q_WB.toRotationMatrix();
     const Euler att = EulerFromRotation(R_WB);
 
-    // Control, held between updates when controller.rate_Hz is below the physics rate.
-    if (k % control_period == 0) {
-      Measurement m;
-      m.attitude = att;
-      m.w_WB_B = x.w_WB_B + gyro_bias;
-      if (s.sensors.gyro_noise_radps > 0.0) {
-        for (int i = 0; i < 3; ++i) m.w_WB_B[i] += s.sensors.gyro_noise_radps * gyro_noise(rng);
-      }
-      m.z_m = x.p_WB_W.z();
-      m.vz_mps = x.v_WB_W.z();
-      row.cmd.tau_B = PdTorque(s.controller.gains, m, ref);
-      row.cmd.u1_N = CollectiveThrustN(s.controller.gains, a.mass_kg, a.gravity_mps2, free_flight, m, ref);
-      // input.w_radps still holds the speeds applied over the previous step (SPEC §2 "applied").
-      if (afc_form == AfcMode::kTorque) {
-        const Eigen::Vector2d tau_applied_B = Allocate(mixer.allocation(), input.w_radps).tau_B.head<2>();
-        row.tau_est_B = torque_afc.Update(m.w_WB_B, control_dt, tau_applied_B);
-        row.cmd.tau_B.head<2>() -= torque_afc.gain() * row.tau_est_B;
-      }
-      const MixResult mix = mixer.Mix(row.cmd);
-      w_cmd = mix.w_radps;
-      row.saturated = mix.saturated;
-      if (afc_form == AfcMode::kPaper) {
-        row.w_afc_radps = paper_afc.Update(m.w_WB_B, control_dt, input.w_radps);
-        row.tau_est_B = paper_afc.tau_est_B();
-        if (AddAfcSpeeds(row.w_afc_radps, a.w_max_radps, &w_cmd)) row.saturated = true;
-      }
-    }
-    for (int i = 0; i < kRotorCount; ++i) input.w_radps[i] += motor_alpha * (w_cmd[i] - input.w_radps[i]);
+    // input.w_radps still holds the speeds applied over the previous step.
+    if (k % control_period == 0) u = controller.Update(gyro.Measure(x, att), ref, input.w_radps);
+    for (int i = 0; i < kRotorCount; ++i) input.w_radps[i] += motor_alpha * (u.w_radps[i] - input.w_radps[i]);
     SetDisturbance(s.disturbance, t, &input);
+    const Eigen::Vector3d tau_dist_B = input.p_dist_B.cross(R_WB.transpose() * DisturbanceForce_W(input, R_WB));
 
     // Record the step: true errors for the metrics, the row for the log.
     e_roll.push_back(ref.attitude.roll_rad - att.roll_rad);
     e_pitch.push_back(ref.attitude.pitch_rad - att.pitch_rad);
     e_yaw.push_back(WrapAngle(ref.attitude.yaw_rad - att.yaw_rad));
     for (double w : input.w_radps) rotor_dev_sq += (w - result.hover_speed_radps) * (w - result.hover_speed_radps);
-    if (row.saturated) ++result.saturated_steps;
-    row.tau_dist_B = input.p_dist_B.cross(R_WB.transpose() * DisturbanceForce_W(input, R_WB));
-    if (afc_form != AfcMode::kNone) tau_est_err_sq += (row.tau_est_B - row.tau_dist_B.head<2>()).cwiseAbs2();
+    if (u.saturated) ++result.saturated_steps;
+    if (controller.has_afc()) tau_est_err_sq += (u.tau_est_B - tau_dist_B.head<2>()).cwiseAbs2();
     if (sink != nullptr && k % s.output.log_every == 0) {
       row.t_s = t;
       row.attitude = att;
@@ -134,6 +124,11 @@ RunResult Simulate(const Scenario& s, LogSink* sink, const std::atomic<int>* sto
       row.p_WB_W = x.p_WB_W;
       row.w_radps = input.w_radps;
       row.dist_N = -input.f_dist.z();
+      row.cmd = u.cmd;
+      row.tau_dist_B = tau_dist_B;
+      row.saturated = u.saturated;
+      row.w_afc_radps = u.w_afc_radps;
+      row.tau_est_B = u.tau_est_B;
       sink->Write(row);
     }
 
@@ -157,9 +152,9 @@ RunResult Simulate(const Scenario& s, LogSink* sink, const std::atomic<int>* sto
   result.roll = ComputeAxisMetrics(e_roll, dt, s.metrics.band_rad);
   result.pitch = ComputeAxisMetrics(e_pitch, dt, s.metrics.band_rad);
   result.yaw = ComputeAxisMetrics(e_yaw, dt, s.metrics.band_rad);
-  result.rotor_rms_deviation_radps = std::sqrt(rotor_dev_sq / (kRotorCount * static_cast<double>(e_roll.size())));
-  if (afc_form != AfcMode::kNone) {
-    const double n = static_cast<double>(e_roll.size());
+  const double n = static_cast<double>(e_roll.size());
+  result.rotor_rms_deviation_radps = std::sqrt(rotor_dev_sq / (kRotorCount * n));
+  if (controller.has_afc()) {
     result.tau_est_rms_error_x_Nm = std::sqrt(tau_est_err_sq.x() / n);
     result.tau_est_rms_error_y_Nm = std::sqrt(tau_est_err_sq.y() / n);
   }
