@@ -7,21 +7,13 @@
 #include "scenario/input_error.h"
 #include "scenario/scenario.h"
 #include "sim/simulation.h"
+#include "test_support.h"
 
 namespace xquad {
 namespace {
 
-const std::string kSource = XQUAD_SOURCE_DIR;
-
-class RecordingSink final : public LogSink {
- public:
-  void Write(const LogRow& row) override { rows.push_back(row); }
-  std::vector<LogRow> rows;
-};
-
-Scenario Paper(const std::string& name, std::vector<Override> sets = {}) {
-  return LoadScenario(kSource + "/scenarios/paper/" + name + ".yaml", sets);
-}
+using test::PaperScenario;
+using test::RecordingSink;
 
 // Every logged quantity of two runs, compared with ==: bit for bit (±0 aside, which no state carries).
 void ExpectSameRuns(const Scenario& a, const Scenario& b) {
@@ -48,7 +40,7 @@ TEST(PaperAfc, CsensZeroIsBitForBitPd) {
   std::vector<Override> afc = base;
   afc.insert(afc.end(), {{"controller.type", "pd_afc"}, {"controller.afc.form", "paper"},
                          {"controller.afc.csens", "0"}});
-  ExpectSameRuns(Paper("sine", base), Paper("sine", afc));
+  ExpectSameRuns(PaperScenario("sine", base), PaperScenario("sine", afc));
 }
 
 TEST(TorqueAfc, GainZeroIsBitForBitPd) {
@@ -56,7 +48,7 @@ TEST(TorqueAfc, GainZeroIsBitForBitPd) {
   std::vector<Override> afc = base;
   afc.insert(afc.end(), {{"controller.type", "pd_afc"}, {"controller.afc.form", "torque"},
                          {"controller.afc.gain", "0"}});
-  ExpectSameRuns(Paper("sine", base), Paper("sine", afc));
+  ExpectSameRuns(PaperScenario("sine", base), PaperScenario("sine", afc));
 }
 
 // Eqs. 19-23 on one step, worked by hand. Airframe chosen for round numbers: kt L = 1e-6 · 0.25 = 2.5e-7 N m s²,
@@ -102,7 +94,7 @@ TEST(PaperAfc, AddsWholeIncrementWithRollAndPitchPatternsThenClamps) {
 // SPEC §4: the literal law's sqrt has infinite gain at 0, so w_afc flips sign every step at ~100 rad/s.
 // Kept on purpose (not filtered); this test pins the behaviour the README explains.
 TEST(PaperAfc, LiteralLawFlipsSignEveryStep) {
-  const Scenario s = Paper("sine", {{"duration_s", "2"}, {"controller.type", "pd_afc"},
+  const Scenario s = PaperScenario("sine", {{"duration_s", "2"}, {"controller.type", "pd_afc"},
                                     {"controller.afc.form", "paper"}, {"controller.afc.csens", "0.18"}});
   RecordingSink sink;
   ASSERT_EQ(Simulate(s, &sink).status, RunStatus::kOk);
@@ -121,7 +113,7 @@ TEST(PaperAfc, LiteralLawFlipsSignEveryStep) {
 // 2% of A·Loye: the estimate lags the truth by one step plus the filter's 1/(2π·50) s ≈ 3.2 ms; for the 0.4 Hz sine
 // that is 2π·0.4·4.2 ms ≈ 1.05% of the amplitude; for the constant case, only the start-up transient.
 void ExpectEstimateTracks(const std::string& waveform) {
-  const Scenario s = Paper(waveform, {{"duration_s", "5"}, {"controller.type", "pd_afc"},
+  const Scenario s = PaperScenario(waveform, {{"duration_s", "5"}, {"controller.type", "pd_afc"},
                                       {"controller.afc.form", "torque"}, {"controller.afc.gain", "1"},
                                       {"controller.afc.filter_hz", "50"}});
   RecordingSink sink;
@@ -139,8 +131,8 @@ TEST(TorqueAfc, EstimateTracksTrueTorqueConstant) { ExpectEstimateTracks("consta
 TEST(TorqueAfc, EstimateTracksTrueTorqueSine) { ExpectEstimateTracks("sine"); }
 
 TEST(TorqueAfc, ConstantSteadyErrorBelowFivePercentOfPd) {
-  const RunResult pd = Simulate(Paper("constant"), nullptr);
-  const RunResult afc = Simulate(Paper("constant", {{"controller.type", "pd_afc"}, {"controller.afc.form", "torque"},
+  const RunResult pd = Simulate(PaperScenario("constant"), nullptr);
+  const RunResult afc = Simulate(PaperScenario("constant", {{"controller.type", "pd_afc"}, {"controller.afc.form", "torque"},
                                                     {"controller.afc.gain", "1"}, {"controller.afc.filter_hz", "50"}}),
                                  nullptr);
   ASSERT_TRUE(pd.roll.steady_state_error_rad && afc.roll.steady_state_error_rad);
@@ -179,11 +171,11 @@ TEST(TorqueAfc, GainOneEqualsIndiIncrement) {
 }
 
 TEST(AfcConfig, RejectsOutOfRangeValues) {
-  EXPECT_THROW(Paper("sine", {{"controller.afc.gain", "1.5"}}), InputError);
-  EXPECT_THROW(Paper("sine", {{"controller.afc.csens", "-0.1"}}), InputError);
-  EXPECT_THROW(Paper("sine", {{"controller.afc.inertia_scale", "0"}}), InputError);
-  EXPECT_THROW(Paper("sine", {{"controller.afc.form", "lowpass"}}), InputError);
-  EXPECT_THROW(Paper("sine", {{"controller.afc.csense", "0.1"}}), InputError);  // unknown key
+  EXPECT_THROW(PaperScenario("sine", {{"controller.afc.gain", "1.5"}}), InputError);
+  EXPECT_THROW(PaperScenario("sine", {{"controller.afc.csens", "-0.1"}}), InputError);
+  EXPECT_THROW(PaperScenario("sine", {{"controller.afc.inertia_scale", "0"}}), InputError);
+  EXPECT_THROW(PaperScenario("sine", {{"controller.afc.form", "lowpass"}}), InputError);
+  EXPECT_THROW(PaperScenario("sine", {{"controller.afc.csense", "0.1"}}), InputError);  // unknown key
 }
 
 TEST(AfcConfig, EmbeddedDefaultIsPdafcPaperForm018) {

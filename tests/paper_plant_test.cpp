@@ -8,23 +8,15 @@
 #include "plant/rigid_plant.h"
 #include "scenario/scenario.h"
 #include "validate/validate.h"
+#include "test_support.h"
 
 namespace xquad {
 namespace {
 
+using test::AsymmetricAirframe;
+using test::NoLoads;
+
 constexpr double kDt = 1e-3;  // [s]
-
-Airframe Asymmetric() {
-  Airframe a;
-  a.inertia_kgm2 = {0.01, 0.02, 0.03};
-  return a;
-}
-
-PlantInput NoLoads() {
-  PlantInput in;
-  in.w_radps.fill(0.0);
-  return in;
-}
 
 TEST(PaperPlant, PureRollMatchesRigid) {
   // About one body axis the Euler rate is the body rate and the coupling terms vanish: eq. 10 is exact.
@@ -51,7 +43,7 @@ TEST(PaperPlant, PureRollMatchesRigid) {
 
 TEST(PaperPlant, CouplingTermsFollowEq10) {
   // Zero torque, all three rates: the first step's rate change is h (I_j - I_k) ω_j ω_k / I_i, up to O(h²).
-  const Airframe a = Asymmetric();
+  const Airframe a = AsymmetricAirframe();
   PaperPlant plant(a, Translation::kLocked);
   RigidState s;
   s.w_WB_B = Eigen::Vector3d(0.3, 0.4, 0.5);
@@ -67,7 +59,7 @@ TEST(PaperPlant, CouplingTermsFollowEq10) {
 }
 
 TEST(PaperPlant, ReportsEulerRatesAsBodyRates) {
-  const Airframe a = Asymmetric();
+  const Airframe a = AsymmetricAirframe();
   PaperPlant plant(a, Translation::kLocked);
   RigidState s;
   s.q_WB = QuaternionFromEuler({0.2, -0.1, 0.3});

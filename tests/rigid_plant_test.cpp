@@ -6,25 +6,15 @@
 
 #include "model/attitude.h"
 #include "plant/rotor_wrench.h"
+#include "test_support.h"
 
 namespace xquad {
 namespace {
 
+using test::AsymmetricAirframe;
+using test::NoLoads;
+
 constexpr double kDt = 1e-3;  // [s]
-
-// An airframe with three distinct principal moments, Ixx < Iyy < Izz [kg m²].
-Airframe Asymmetric() {
-  Airframe a;
-  a.inertia_kgm2 = {0.01, 0.02, 0.03};
-  return a;
-}
-
-// Rotors stopped, no disturbance: no load at all.
-PlantInput NoLoads() {
-  PlantInput in;
-  in.w_radps.fill(0.0);
-  return in;
-}
 
 void Advance(Plant* plant, const PlantInput& in, double duration_s) {
   const long long n = std::llround(duration_s / kDt);
@@ -48,7 +38,7 @@ RigidState Tumbling() {
 }
 
 TEST(RigidPlant, TorqueFreeTumblingConservesAngularMomentum) {
-  const Airframe a = Asymmetric();
+  const Airframe a = AsymmetricAirframe();
   RigidPlant plant(a, Translation::kLocked);
   plant.Reset(Tumbling());
   const Eigen::Vector3d L0 = AngularMomentum_W(a, plant.state());
@@ -58,7 +48,7 @@ TEST(RigidPlant, TorqueFreeTumblingConservesAngularMomentum) {
 }
 
 TEST(RigidPlant, TorqueFreeTumblingConservesEnergy) {
-  const Airframe a = Asymmetric();
+  const Airframe a = AsymmetricAirframe();
   RigidPlant plant(a, Translation::kLocked);
   plant.Reset(Tumbling());
   const double E0 = RotationalEnergyJ(a, plant.state());
@@ -70,7 +60,7 @@ TEST(RigidPlant, TorqueFreeTumblingConservesEnergy) {
 TEST(RigidPlant, IntermediateAxisSpinFlips) {
   // Dzhanibekov: a spin about the intermediate axis (y) grows any perturbation at the rate
   // λ = w sqrt((Iyy - Ixx)(Izz - Iyy) / (Ixx Izz)) ≈ 1.7 /s for w = 3 rad/s, so 1e-3 grows to O(1) in ~4 s.
-  const Airframe a = Asymmetric();
+  const Airframe a = AsymmetricAirframe();
   RigidPlant plant(a, Translation::kLocked);
   RigidState s;
   s.w_WB_B = Eigen::Vector3d(1e-3, 3.0, 1e-3);
@@ -86,7 +76,7 @@ TEST(RigidPlant, IntermediateAxisSpinFlips) {
 
 TEST(RigidPlant, MajorAxisSpinStaysStable) {
   // The same perturbation about the major axis (z) stays small: that spin is stable.
-  const Airframe a = Asymmetric();
+  const Airframe a = AsymmetricAirframe();
   RigidPlant plant(a, Translation::kLocked);
   RigidState s;
   s.w_WB_B = Eigen::Vector3d(1e-3, 1e-3, 3.0);
@@ -97,7 +87,7 @@ TEST(RigidPlant, MajorAxisSpinStaysStable) {
 }
 
 TEST(RigidPlant, FreeFallMatchesClosedForm) {
-  const Airframe a = Asymmetric();
+  const Airframe a = AsymmetricAirframe();
   RigidPlant plant(a, Translation::kFree);
   RigidState s;
   s.p_WB_W = Eigen::Vector3d(0.5, -1.0, 10.0);
@@ -114,7 +104,7 @@ TEST(RigidPlant, FreeFallMatchesClosedForm) {
 TEST(RigidPlant, ConstantThrustMatchesClosedForm) {
   // Four equal rotors at a tilted attitude: no torque, so the thrust direction stays fixed and the
   // acceleration is constant, a = R_WB e_z 4 kt w² / m + g.
-  const Airframe a = Asymmetric();
+  const Airframe a = AsymmetricAirframe();
   RigidPlant plant(a, Translation::kFree);
   RigidState s;
   s.q_WB = QuaternionFromEuler({0.3, -0.2, 0.1});
@@ -134,7 +124,7 @@ TEST(RigidPlant, ConstantThrustMatchesClosedForm) {
 
 TEST(RigidPlant, OffsetForceTorqueIsRxF) {
   // From rest, a world -z force F at p_B: the first step's rate change is h I⁻¹ (p_B × F) up to O(h²).
-  const Airframe a = Asymmetric();
+  const Airframe a = AsymmetricAirframe();
   RigidPlant plant(a, Translation::kLocked);
   plant.Reset(RigidState{});
   PlantInput in = NoLoads();
@@ -149,7 +139,7 @@ TEST(RigidPlant, OffsetForceTorqueIsRxF) {
 }
 
 TEST(RigidPlant, LockedTranslationKeepsPosition) {
-  const Airframe a = Asymmetric();
+  const Airframe a = AsymmetricAirframe();
   RigidPlant plant(a, Translation::kLocked);
   RigidState s;
   s.p_WB_W = Eigen::Vector3d(1.0, 2.0, 3.0);

@@ -1,4 +1,5 @@
 #include "sim/simulation.h"
+#include "test_support.h"
 
 #include <cmath>
 #include <complex>
@@ -10,18 +11,8 @@
 namespace xquad {
 namespace {
 
-const std::string kSource = XQUAD_SOURCE_DIR;
-
-// Keeps every logged row.
-class RecordingSink final : public LogSink {
- public:
-  void Write(const LogRow& row) override { rows.push_back(row); }
-  std::vector<LogRow> rows;
-};
-
-Scenario Paper(const std::string& name, std::vector<Override> sets = {}) {
-  return LoadScenario(kSource + "/scenarios/paper/" + name + ".yaml", sets);
-}
+using test::PaperScenario;
+using test::RecordingSink;
 
 // The PD fixed point under the constant load: KP φ = -A Loye cos φ (SPEC §1), by Newton's method.
 double ConstantCaseEquilibriumRad(double kp, double a_loye) {
@@ -31,7 +22,7 @@ double ConstantCaseEquilibriumRad(double kp, double a_loye) {
 }
 
 TEST(Simulation, HoverWithoutDisturbanceStaysLevelAndAtAltitude) {
-  const Scenario s = Paper("sine", {{"disturbance.waveform", "none"}, {"physics.translation", "free"},
+  const Scenario s = PaperScenario("sine", {{"disturbance.waveform", "none"}, {"physics.translation", "free"},
                                     {"duration_s", "10"}});
   RecordingSink sink;
   const RunResult r = Simulate(s, &sink);
@@ -48,7 +39,7 @@ TEST(Simulation, HoverWithoutDisturbanceStaysLevelAndAtAltitude) {
 }
 
 TEST(Simulation, ConstantDisturbanceSettlesAtThePdFixedPoint) {
-  const Scenario s = Paper("constant");
+  const Scenario s = PaperScenario("constant");
   RecordingSink sink;
   ASSERT_EQ(Simulate(s, &sink).status, RunStatus::kOk);
   const double a_loye = s.disturbance.amplitude_N * s.disturbance.offset_m[1];
@@ -60,7 +51,7 @@ TEST(Simulation, ConstantDisturbanceSettlesAtThePdFixedPoint) {
 }
 
 TEST(Simulation, SineDisturbanceAmplitudeMatchesTheForcedResponse) {
-  const Scenario s = Paper("sine");
+  const Scenario s = PaperScenario("sine");
   RecordingSink sink;
   ASSERT_EQ(Simulate(s, &sink).status, RunStatus::kOk);
   double peak = 0.0;
@@ -81,8 +72,8 @@ TEST(Simulation, SineDisturbanceAmplitudeMatchesTheForcedResponse) {
 
 TEST(Simulation, LockedTranslationGivesTheSameRollAsFreeTranslation) {
   RecordingSink locked, free_flight;
-  ASSERT_EQ(Simulate(Paper("square"), &locked).status, RunStatus::kOk);
-  ASSERT_EQ(Simulate(Paper("square", {{"physics.translation", "free"}}), &free_flight).status, RunStatus::kOk);
+  ASSERT_EQ(Simulate(PaperScenario("square"), &locked).status, RunStatus::kOk);
+  ASSERT_EQ(Simulate(PaperScenario("square", {{"physics.translation", "free"}}), &free_flight).status, RunStatus::kOk);
   ASSERT_EQ(locked.rows.size(), free_flight.rows.size());
   double max_diff = 0.0;
   for (size_t k = 0; k < locked.rows.size(); ++k) {
@@ -95,7 +86,7 @@ TEST(Simulation, LockedTranslationGivesTheSameRollAsFreeTranslation) {
 }
 
 TEST(Simulation, SameScenarioGivesTheSameBitsAlsoAcrossThreads) {
-  const Scenario s = Paper("sawtooth", {{"sensors.gyro_noise_radps", "0.01"}, {"seed", "42"}});
+  const Scenario s = PaperScenario("sawtooth", {{"sensors.gyro_noise_radps", "0.01"}, {"seed", "42"}});
   RecordingSink a, b, c;
   Simulate(s, &a);
   std::thread t1([&] { Simulate(s, &b); });
@@ -111,15 +102,15 @@ TEST(Simulation, SameScenarioGivesTheSameBitsAlsoAcrossThreads) {
 
 TEST(Simulation, SeedChangesTheNoiseAndOnlyThat) {
   RecordingSink a, b;
-  Simulate(Paper("sine", {{"sensors.gyro_noise_radps", "0.01"}, {"seed", "1"}}), &a);
-  Simulate(Paper("sine", {{"sensors.gyro_noise_radps", "0.01"}, {"seed", "2"}}), &b);
+  Simulate(PaperScenario("sine", {{"sensors.gyro_noise_radps", "0.01"}, {"seed", "1"}}), &a);
+  Simulate(PaperScenario("sine", {{"sensors.gyro_noise_radps", "0.01"}, {"seed", "2"}}), &b);
   EXPECT_NE(a.rows.back().attitude.roll_rad, b.rows.back().attitude.roll_rad);
   EXPECT_NEAR(a.rows.back().attitude.roll_rad, b.rows.back().attitude.roll_rad, 0.01);  // same physics
 }
 
 TEST(Simulation, LogEveryKeepsEveryNthStep) {
   RecordingSink sink;
-  const RunResult r = Simulate(Paper("sine", {{"output.log_every", "10"}, {"duration_s", "1"}}), &sink);
+  const RunResult r = Simulate(PaperScenario("sine", {{"output.log_every", "10"}, {"duration_s", "1"}}), &sink);
   EXPECT_EQ(r.steps, 1000);
   ASSERT_EQ(sink.rows.size(), 101u);
   EXPECT_DOUBLE_EQ(sink.rows[1].t_s, 0.01);
@@ -127,7 +118,7 @@ TEST(Simulation, LogEveryKeepsEveryNthStep) {
 
 TEST(Simulation, ControlRateHoldsTheCommandBetweenUpdates) {
   RecordingSink sink;
-  Simulate(Paper("sine", {{"controller.rate_Hz", "100"}, {"duration_s", "0.1"}}), &sink);
+  Simulate(PaperScenario("sine", {{"controller.rate_Hz", "100"}, {"duration_s", "0.1"}}), &sink);
   for (size_t k = 1; k < sink.rows.size(); ++k) {
     if (k % 10 != 0) {
       EXPECT_EQ(sink.rows[k].cmd.tau_B, sink.rows[k - 1].cmd.tau_B) << k;
@@ -139,7 +130,7 @@ TEST(Simulation, ControlRateHoldsTheCommandBetweenUpdates) {
 TEST(Simulation, UnstableGainsDivergeWithAMessage) {
   // Negative rate feedback: p grows until it passes SPEC §8's 1000 rad/s.
   RecordingSink sink;
-  const RunResult r = Simulate(Paper("constant", {{"controller.roll.kd", "-1"}}), &sink);
+  const RunResult r = Simulate(PaperScenario("constant", {{"controller.roll.kd", "-1"}}), &sink);
   EXPECT_EQ(r.status, RunStatus::kDiverged);
   EXPECT_NE(r.message.find("diverged at t = "), std::string::npos);
   EXPECT_LT(r.steps, 15000);
@@ -149,7 +140,7 @@ TEST(Simulation, UnstableGainsDivergeWithAMessage) {
 TEST(Simulation, StopRequestEndsAtAStepBoundary) {
   std::atomic<int> stop{SIGINT};
   RecordingSink sink;
-  const RunResult r = Simulate(Paper("sine"), &sink, &stop);
+  const RunResult r = Simulate(PaperScenario("sine"), &sink, &stop);
   EXPECT_EQ(r.status, RunStatus::kInterrupted);
   EXPECT_EQ(r.steps, 0);
   EXPECT_EQ(sink.rows.size(), 1u);

@@ -1,6 +1,7 @@
 #include "plant/paper_plant.h"
 
 #include "model/attitude.h"
+#include "plant/rk4.h"
 #include "plant/rotor_wrench.h"
 
 namespace xquad {
@@ -58,18 +59,8 @@ void PaperPlant::Reset(const RigidState& s) {
 
 void PaperPlant::Step(const PlantInput& in, double dt_s) {
   const bool locked = translation_ == Translation::kLocked;
-  const double h = dt_s;
-  // Classic RK4, the input held over the step.
-  const EulerState k1 = Evaluate(airframe_, locked, in, x_);
-  const EulerState k2 = Evaluate(airframe_, locked, in, Advance(x_, k1, 0.5 * h));
-  const EulerState k3 = Evaluate(airframe_, locked, in, Advance(x_, k2, 0.5 * h));
-  const EulerState k4 = Evaluate(airframe_, locked, in, Advance(x_, k3, h));
-  EulerState sum;
-  sum.rpy_rad = k1.rpy_rad + 2.0 * k2.rpy_rad + 2.0 * k3.rpy_rad + k4.rpy_rad;
-  sum.rpy_dot_radps = k1.rpy_dot_radps + 2.0 * k2.rpy_dot_radps + 2.0 * k3.rpy_dot_radps + k4.rpy_dot_radps;
-  sum.p_WB_W = k1.p_WB_W + 2.0 * k2.p_WB_W + 2.0 * k3.p_WB_W + k4.p_WB_W;
-  sum.v_WB_W = k1.v_WB_W + 2.0 * k2.v_WB_W + 2.0 * k3.v_WB_W + k4.v_WB_W;
-  x_ = Advance(x_, sum, h / 6.0);
+  const auto f = [&](const EulerState& x) { return Evaluate(airframe_, locked, in, x); };
+  x_ = Rk4Step(x_, dt_s, f, Advance);
   Publish();
 }
 

@@ -1,5 +1,6 @@
 #include "plant/rigid_plant.h"
 
+#include "plant/rk4.h"
 #include "plant/rotor_wrench.h"
 
 namespace xquad {
@@ -51,19 +52,8 @@ void RigidPlant::Reset(const RigidState& s) {
 
 void RigidPlant::Step(const PlantInput& in, double dt_s) {
   const bool locked = translation_ == Translation::kLocked;
-  const double h = dt_s;
-  const RigidState& x = state_;
-  // Classic RK4, the input held over the step.
-  const Derivative k1 = Evaluate(airframe_, locked, in, x);
-  const Derivative k2 = Evaluate(airframe_, locked, in, Advance(x, k1, 0.5 * h));
-  const Derivative k3 = Evaluate(airframe_, locked, in, Advance(x, k2, 0.5 * h));
-  const Derivative k4 = Evaluate(airframe_, locked, in, Advance(x, k3, h));
-  Derivative sum;
-  sum.p_dot = k1.p_dot + 2.0 * k2.p_dot + 2.0 * k3.p_dot + k4.p_dot;
-  sum.v_dot = k1.v_dot + 2.0 * k2.v_dot + 2.0 * k3.v_dot + k4.v_dot;
-  sum.q_dot = k1.q_dot + 2.0 * k2.q_dot + 2.0 * k3.q_dot + k4.q_dot;
-  sum.w_dot = k1.w_dot + 2.0 * k2.w_dot + 2.0 * k3.w_dot + k4.w_dot;
-  state_ = Advance(x, sum, h / 6.0);
+  const auto f = [&](const RigidState& x) { return Evaluate(airframe_, locked, in, x); };
+  state_ = Rk4Step(state_, dt_s, f, Advance);
   state_.q_WB.normalize();
 }
 
