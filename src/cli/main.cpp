@@ -21,6 +21,13 @@ std::atomic<int> g_stop_signal{0};
 
 extern "C" void OnStopSignal(int sig) { g_stop_signal.store(sig); }
 
+// --set key.path=value, repeatable; one value per --set, so a positional after it stays positional.
+void AddSetOption(CLI::App* cmd, std::vector<std::string>* sets) {
+  cmd->add_option("--set", *sets, "Override a scenario key: key.path=value (value parsed as YAML); repeatable")
+      ->allow_extra_args(false)
+      ->take_all();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -37,9 +44,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--out", run.out_dir, "Result folder (default: results/<scenario name>)");
   run_cmd->add_option("--plant", run.plant, "Plant model, overrides physics.plant")
       ->check(CLI::IsMember({"bullet", "rigid", "paper"}));
-  run_cmd->add_option("--set", run.sets, "Override a scenario key: key.path=value (value parsed as YAML)")
-      ->allow_extra_args(false)  // one key=value per --set, so a positional after it stays positional
-      ->take_all();
+  AddSetOption(run_cmd, &run.sets);
   run_cmd->add_flag("-q,--quiet", run.quiet, "No summary line on stderr");
 
   ValidateOptions validate;
@@ -47,9 +52,7 @@ int main(int argc, char** argv) {
       "validate", "Cross-validate one scenario on the bullet, rigid and paper plants: validation.json, report.md");
   validate_cmd->add_option("scenario", validate.scenario_path, "Scenario YAML")->required()->check(CLI::ExistingFile);
   validate_cmd->add_option("--out", validate.out_dir, "Result folder (default: results/<scenario name>/validation)");
-  validate_cmd->add_option("--set", validate.sets, "Override a scenario key: key.path=value (value parsed as YAML)")
-      ->allow_extra_args(false)  // one key=value per --set, so a positional after it stays positional
-      ->take_all();
+  AddSetOption(validate_cmd, &validate.sets);
   validate_cmd->add_flag("-q,--quiet", validate.quiet, "No report on stdout");
 
   PaperCommandOptions paper;

@@ -194,7 +194,8 @@ std::string PaperTableMarkdown(const std::vector<PaperRun>& runs, const std::vec
       "`xquad run scenarios/paper/<disturbance>.yaml` with the controller of its column. PDAFC = the paper's\n"
       "eqs. 19-23 read literally (`controller.afc.form: paper`); \"AFC torque\" = the classic torque-form loop\n"
       "(ours, not in the paper). Each cell: ours / paper (ours / paper as a ratio).\n";
-  auto table = [&](const std::string& title, auto ours, auto paper) {
+  // One table: a row per disturbance, a column per controller, `cell` the text of one run.
+  auto table = [&](const std::string& title, auto cell) {
     md += fmt::format("\n## {}\n\n| disturbance | {} |\n|---|", title, fmt::join(labels, " | "));
     for (size_t i = 0; i < labels.size(); ++i) md += "---|";
     md += "\n";
@@ -202,40 +203,31 @@ std::string PaperTableMarkdown(const std::vector<PaperRun>& runs, const std::vec
       md += fmt::format("| {} |", d);
       for (const std::string& label : labels) {
         const int i = Find(runs, d, label);
-        if (i < 0) { md += " |"; continue; }
-        const RunResult& r = out[i].result;
-        std::string cell = Short(ours(r));
-        if (r.status != RunStatus::kOk) cell += fmt::format(" ({})", RunStatusName(r.status));
-        const std::optional<double> theirs = paper(runs[i]);
-        cell += theirs ? fmt::format(" / {} ({:.2f})", Short(*theirs), ours(r) / *theirs) : " / -";
-        md += " " + cell + " |";
+        md += i < 0 ? " |" : " " + cell(runs[i], out[i].result) + " |";
       }
       md += "\n";
     }
   };
-  table("Max |roll error| (rad)", [](const RunResult& r) { return r.roll.max_abs_error_rad; },
-        [](const PaperRun& p) { return p.paper_max_abs_error_rad; });
-  table("RMS roll error (rad)", [](const RunResult& r) { return r.roll.rms_error_rad; },
-        [](const PaperRun& p) { return p.paper_rms_error_rad; });
-
+  // Ours beside the paper's, with the ratio.
+  auto versus = [](double ours, const std::optional<double>& theirs, const RunResult& r) {
+    std::string cell = Short(ours);
+    if (r.status != RunStatus::kOk) cell += fmt::format(" ({})", RunStatusName(r.status));
+    return cell + (theirs ? fmt::format(" / {} ({:.2f})", Short(*theirs), ours / *theirs) : " / -");
+  };
+  table("Max |roll error| (rad)", [&](const PaperRun& p, const RunResult& r) {
+    return versus(r.roll.max_abs_error_rad, p.paper_max_abs_error_rad, r);
+  });
+  table("RMS roll error (rad)", [&](const PaperRun& p, const RunResult& r) {
+    return versus(r.roll.rms_error_rad, p.paper_rms_error_rad, r);
+  });
   // Our extra numbers: steady error, settling, yaw drift (the paper form's chatter drives yaw).
-  md += "\n## Ours only: steady-state roll error (rad, mean of the last second) / settling time (s, |e| <= 0.01 rad)"
-        " / max |yaw error| (rad)\n\n";
-  md += fmt::format("| disturbance | {} |\n|---|", fmt::join(labels, " | "));
-  for (size_t i = 0; i < labels.size(); ++i) md += "---|";
-  md += "\n";
-  for (const char* d : kDisturbances) {
-    md += fmt::format("| {} |", d);
-    for (const std::string& label : labels) {
-      const int i = Find(runs, d, label);
-      if (i < 0) { md += " |"; continue; }
-      const RunResult& r = out[i].result;
-      md += fmt::format(" {} / {} / {} |", Short(r.roll.steady_state_error_rad.value_or(0.0)),
-                        r.roll.settling_time_s ? Short(*r.roll.settling_time_s) : std::string("never"),
-                        Short(r.yaw.max_abs_error_rad));
-    }
-    md += "\n";
-  }
+  table("Ours only: steady-state roll error (rad, mean of the last second) / settling time (s, |e| <= 0.01 rad)"
+        " / max |yaw error| (rad)",
+        [](const PaperRun&, const RunResult& r) {
+          return fmt::format("{} / {} / {}", Short(r.roll.steady_state_error_rad.value_or(0.0)),
+                             r.roll.settling_time_s ? Short(*r.roll.settling_time_s) : std::string("never"),
+                             Short(r.yaw.max_abs_error_rad));
+        });
 
   md += "\n## The paper's claims, in our runs\n\n";
   for (const ClaimCheck& c : CheckClaims(runs, out)) {
