@@ -179,7 +179,7 @@ std::string ExpandModel(YamlTree* tree) {
   const std::string where = tree->Where("model");
   const std::string file = tree->FileOf("model");
   std::string base_dir;  // the embedded default looks in models/ only
-  if (where == "--set") {
+  if (tree->FromOverride("model")) {
     base_dir = ".";
   } else if (!file.empty()) {
     base_dir = fs::path(file).parent_path().string();
@@ -257,11 +257,11 @@ Scenario LoadScenario(const std::string& path, const std::vector<Override>& over
   YamlTree tree = path.empty() ? YamlTree::Parse(kDefaultScenario, "<embedded default>") : YamlTree::LoadFile(path);
   // A --set of `model` itself picks the file first; --set model.X then overrides that file's values.
   for (const Override& o : overrides) {
-    if (o.key_path == "model") tree.Set(o.key_path, o.yaml_value);
+    if (o.key_path == "model") tree.Set(o.key_path, o.yaml_value, o.source);
   }
   const std::string model_file = ExpandModel(&tree);
   for (const Override& o : overrides) {
-    if (o.key_path != "model") tree.Set(o.key_path, o.yaml_value);
+    if (o.key_path != "model") tree.Set(o.key_path, o.yaml_value, o.source);
   }
 
   Scenario s;

@@ -119,6 +119,7 @@ struct Scenario {
 struct Override {
   std::string key_path;
   std::string yaml_value;
+  std::string source = "--set";  ///< where it was given, for errors: "--set", or FILE:LINE:COL of a sweep file
 };
 
 /// Splits "key.path=value" into an Override; throws InputError when there is no '='.

@@ -11,8 +11,6 @@
 namespace xquad {
 namespace {
 
-constexpr const char* kSetSource = "--set";
-
 std::vector<std::string> SplitPath(const std::string& key_path) {
   std::vector<std::string> parts;
   std::string part;
@@ -36,7 +34,7 @@ std::string Location(const std::string& source, const YAML::Mark& mark) {
 
 YamlTree YamlTree::Parse(const std::string& text, const std::string& source) {
   YamlTree t;
-  t.source_ = source;
+  t.source_ = {source, true};
   try {
     t.root_ = YAML::Load(text);
   } catch (const YAML::Exception& e) {
@@ -57,17 +55,17 @@ YamlTree YamlTree::LoadFile(const std::string& path) {
   return Parse(buffer.str(), path);
 }
 
-void YamlTree::Set(const std::string& key_path, const std::string& yaml_value) {
+void YamlTree::Set(const std::string& key_path, const std::string& yaml_value, const std::string& source) {
   const std::vector<std::string> parts = SplitPath(key_path);
   for (const std::string& p : parts) {
-    if (p.empty()) throw InputError(fmt::format("error: --set: '{}': empty part in the key path", key_path));
+    if (p.empty()) throw InputError(fmt::format("error: {}: '{}': empty part in the key path", source, key_path));
   }
-  if (parts.empty()) throw InputError("error: --set: expected key.path=value");
+  if (parts.empty()) throw InputError(fmt::format("error: {}: expected key.path=value", source));
   YAML::Node value;
   try {
     value = YAML::Load(yaml_value);
   } catch (const YAML::Exception& e) {
-    throw InputError(fmt::format("error: --set: {}: the value is not valid YAML: {}", key_path, e.msg));
+    throw InputError(fmt::format("error: {}: {}: the value is not valid YAML: {}", source, key_path, e.msg));
   }
   YAML::Node node = root_;
   std::string walked;
@@ -77,9 +75,9 @@ void YamlTree::Set(const std::string& key_path, const std::string& yaml_value) {
     if (!next || next.IsNull()) {
       node[parts[i]] = YAML::Node(YAML::NodeType::Map);
       next = node[parts[i]];
-      sources_[walked] = kSetSource;  // a map --set created: errors about it point at --set
+      sources_[walked] = {source, false};  // a map the override created: errors about it point at the override
     } else if (!next.IsMap()) {
-      throw InputError(fmt::format("error: --set: {}: {} holds a value, not a map of keys", key_path, walked));
+      throw InputError(fmt::format("error: {}: {}: {} holds a value, not a map of keys", source, key_path, walked));
     }
     node.reset(next);
   }
@@ -87,7 +85,7 @@ void YamlTree::Set(const std::string& key_path, const std::string& yaml_value) {
   for (auto it = sources_.begin(); it != sources_.end();) {
     it = IsPrefix(key_path, it->first) ? sources_.erase(it) : std::next(it);
   }
-  sources_[key_path] = kSetSource;
+  sources_[key_path] = {source, false};
 }
 
 void YamlTree::Graft(const std::string& key, const YamlTree& other) {
@@ -112,8 +110,8 @@ YAML::Node YamlTree::Find(const std::string& key_path) const {
   return cur;
 }
 
-std::string YamlTree::SourceOf(const std::string& key_path) const {
-  const std::string* best = &source_;
+const YamlTree::Source& YamlTree::SourceOf(const std::string& key_path) const {
+  const Source* best = &source_;
   size_t best_len = 0;
   for (const auto& [prefix, src] : sources_) {
     if (IsPrefix(prefix, key_path) && prefix.size() >= best_len) {
@@ -125,22 +123,22 @@ std::string YamlTree::SourceOf(const std::string& key_path) const {
 }
 
 std::string YamlTree::Where(const std::string& key_path) const {
-  const std::string src = SourceOf(key_path);
-  if (src == kSetSource) return src;
+  const Source& src = SourceOf(key_path);
+  if (!src.parsed) return src.name;
   // "a.b[2]" is located at the list a.b.
   std::string path = key_path.substr(0, key_path.find('['));
   while (true) {
     const YAML::Node n = Find(path);
-    if (n.IsDefined()) return Location(src, n.Mark());
+    if (n.IsDefined()) return Location(src.name, n.Mark());
     const size_t dot = path.rfind('.');
-    if (dot == std::string::npos) return src;
+    if (dot == std::string::npos) return src.name;
     path.resize(dot);
   }
 }
 
 std::string YamlTree::FileOf(const std::string& key_path) const {
-  const std::string src = SourceOf(key_path);
-  return (src == kSetSource || (!src.empty() && src.front() == '<')) ? std::string() : src;
+  const Source& src = SourceOf(key_path);
+  return (!src.parsed || (!src.name.empty() && src.name.front() == '<')) ? std::string() : src.name;
 }
 
 }  // namespace xquad

@@ -16,8 +16,9 @@ class YamlTree {
   /// Reads and parses a file.
   static YamlTree LoadFile(const std::string& path);
 
-  /// Replaces the value at a dotted key path, parsed as YAML, creating maps on the way. Source: "--set".
-  void Set(const std::string& key_path, const std::string& yaml_value);
+  /// Replaces the value at a dotted key path, parsed as YAML, creating maps on the way. `source` names it in
+  /// errors about that value ("--set", or FILE:LINE:COL where the override was written).
+  void Set(const std::string& key_path, const std::string& yaml_value, const std::string& source = "--set");
   /// Replaces the subtree at a top-level key with `other`'s root, keeping other's source for it.
   void Graft(const std::string& key, const YamlTree& other);
 
@@ -26,15 +27,21 @@ class YamlTree {
   YAML::Node Find(const std::string& key_path) const;
   /// "FILE:LINE:COL" of the value at key_path (or of its nearest present parent), or "--set".
   std::string Where(const std::string& key_path) const;
-  /// The file a key path's value came from, "" for --set or embedded text.
+  /// The file a key path's value came from, "" for an override or embedded text.
   std::string FileOf(const std::string& key_path) const;
+  /// Whether a key path's value was given by an override (Set) rather than read from a file.
+  bool FromOverride(const std::string& key_path) const { return !SourceOf(key_path).parsed; }
 
  private:
-  std::string SourceOf(const std::string& key_path) const;
+  struct Source {
+    std::string name;   // a file path, "<embedded default>", "--set", or FILE:LINE:COL of an override
+    bool parsed;        // the nodes were parsed from that source, so their marks locate them in it
+  };
+  const Source& SourceOf(const std::string& key_path) const;
 
   YAML::Node root_;
-  std::string source_;                          // source of the whole tree
-  std::map<std::string, std::string> sources_;  // key path prefix -> source of that subtree
+  Source source_;                          // source of the whole tree
+  std::map<std::string, Source> sources_;  // key path prefix -> source of that subtree
 };
 
 }  // namespace xquad
