@@ -100,7 +100,8 @@ TEST(PaperAfc, LiteralLawFlipsSignEveryStep) {
   ASSERT_EQ(Simulate(s, &sink).status, RunStatus::kOk);
   int flips = 0, steps = 0;
   double min_abs = 1e300;
-  for (size_t k = 1001; k < sink.rows.size(); ++k) {  // the second second
+  // The second second; the final row repeats the last applied speeds (no update follows it), so it is left out.
+  for (size_t k = 1001; k + 1 < sink.rows.size(); ++k) {
     ++steps;
     if (sink.rows[k].w_afc_radps.x() * sink.rows[k - 1].w_afc_radps.x() < 0.0) ++flips;
     min_abs = std::min(min_abs, std::abs(sink.rows[k].w_afc_radps.x()));

@@ -126,18 +126,41 @@ TEST(Scenario, MissingModelFileIsAnError) {
   EXPECT_THAT(ErrorOf(p), HasSubstr(p + ":2:8: model: no model file 'nowhere.yaml'"));
 }
 
+TEST(Scenario, DuplicateKeyIsAnError) {
+  const std::string p = WriteScenario("dup.yaml", "name: dup\nduration_s: 1\nduration_s: 2\n");
+  EXPECT_THAT(ErrorOf(p), HasSubstr(p + ":3:1: duration_s: the key is given twice"));
+}
+
+TEST(Scenario, NonScalarKeyIsAnError) {
+  const std::string p = WriteScenario("listkey.yaml", "name: k\n[a, b]: 1\n");
+  EXPECT_THAT(ErrorOf(p), HasSubstr(": a key must be a plain name"));
+}
+
+TEST(Scenario, NameMustBeAPlainFolderName) {
+  EXPECT_THAT(ErrorOf("", {{"name", "../up"}}), HasSubstr("--set: name: must be a folder name"));
+  EXPECT_THAT(ErrorOf("", {{"name", "ab\xff"}}), HasSubstr("--set: name: must be a folder name"));
+}
+
+TEST(Scenario, ControlRateMustDivideThePhysicsRate) {
+  EXPECT_THAT(ErrorOf("", {{"controller.rate_Hz", "300"}}), HasSubstr("--set: controller.rate_Hz: must be the physics rate"));
+  EXPECT_THAT(ErrorOf("", {{"controller.rate_Hz", "2000"}}), HasSubstr("controller.rate_Hz"));
+  EXPECT_EQ(LoadScenario("", {{"controller.rate_Hz", "250"}}).controller.rate_Hz, 250.0);
+}
+
+TEST(Scenario, DurationMustBeWholeStepsToRounding) {
+  EXPECT_THAT(ErrorOf("", {{"duration_s", "1.0000001"}}), HasSubstr("whole number of physics steps"));
+  EXPECT_EQ(StepCount(LoadScenario("", {{"duration_s", "15"}})), 15000);  // 15/0.001 = 15000.000000000002
+}
+
 TEST(Scenario, SetIntoAValueIsAnError) {
   EXPECT_THAT(ErrorOf("", {{"duration_s.x", "1"}}), HasSubstr("duration_s holds a value, not a map"));
 }
 
 TEST(Scenario, ResolvedJsonLoadsBackToTheSameScenario) {
   const Scenario s = LoadScenario(kSource + "/scenarios/paper/square.yaml", {{"controller.roll.kp", "0.11"}});
-  nlohmann::ordered_json j = ScenarioToJson(s);
-  j.erase("model_file");  // a record of where the model came from, not a scenario key
+  const nlohmann::ordered_json j = ScenarioToJson(s);
   const std::string p = WriteScenario("resolved.yaml", j.dump());  // JSON is YAML
-  nlohmann::ordered_json back = ScenarioToJson(LoadScenario(p, {}));
-  back.erase("model_file");
-  EXPECT_EQ(back.dump(), j.dump());
+  EXPECT_EQ(ScenarioToJson(LoadScenario(p, {})).dump(), j.dump());
 }
 
 }  // namespace

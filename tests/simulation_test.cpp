@@ -137,6 +137,16 @@ TEST(Simulation, UnstableGainsDivergeWithAMessage) {
   EXPECT_EQ(sink.rows.size(), static_cast<size_t>(r.steps + 1));  // the log runs up to the bad step
 }
 
+TEST(Simulation, RatesBeyondAQuarterTurnPerStepAreDivergence) {
+  // 900 rad/s at dt = 1 ms turns 0.9 rad per step: past Bullet's silent π/4 cap, so not a result.
+  const RunResult r = Simulate(PaperScenario("sine", {{"initial.p_radps", "900"}, {"controller.roll.kp", "0"},
+                                                      {"controller.roll.kd", "0"}, {"duration_s", "0.01"}}),
+                               nullptr);
+  EXPECT_EQ(r.status, RunStatus::kDiverged);
+  EXPECT_NE(r.message.find("the step is too coarse"), std::string::npos) << r.message;
+  EXPECT_EQ(r.steps, 0);
+}
+
 TEST(Simulation, StopRequestEndsAtAStepBoundary) {
   std::atomic<int> stop{SIGINT};
   RecordingSink sink;

@@ -39,6 +39,7 @@ nlohmann::ordered_json SummaryJson(const Scenario& s, const RunResult& r) {
   j["steps"] = r.steps;
   j["wall_time_s"] = r.wall_time_s;
   j["version"] = kVersion;
+  j["model_file"] = s.model_file;  // where `model` was read from ("" when inline); the scenario holds its values
   j["scenario"] = ScenarioToJson(s);
   return j;
 }

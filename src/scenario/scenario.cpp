@@ -1,6 +1,7 @@
 #include "scenario/scenario.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -34,6 +35,9 @@ class Decoder {
 
   [[noreturn]] void Fail(const std::string& path, const std::string& what) const {
     throw InputError(fmt::format("error: {}: {}: {}", tree_.Where(path), path, what));
+  }
+  [[noreturn]] void FailAt(const YAML::Node& n, const std::string& path, const std::string& what) const {
+    throw InputError(fmt::format("error: {}: {}: {}", tree_.WhereAt(path, n.Mark()), path, what));
   }
 
   void Decode(const YAML::Node& n, const std::string& path, double& out) const {
@@ -89,10 +93,15 @@ class Decoder {
     if (!n.IsMap()) Fail(path, "expected a map of keys");
     std::vector<std::string> known;
     S::Fields(out, [&](const char* key, auto&) { known.emplace_back(key); });
+    std::vector<std::string> seen;
     for (const auto& kv : n) {
-      const std::string key = kv.first.as<std::string>();
+      if (!kv.first.IsScalar()) FailAt(kv.first, path, "a key must be a plain name, not a list or map");
+      const std::string key = kv.first.Scalar();
       const std::string sub = path.empty() ? key : path + "." + key;
       if (std::find(known.begin(), known.end(), key) == known.end()) Fail(sub, UnknownKeyMessage(key, known));
+      // yaml-cpp keeps the first of two equal keys; a silent pick is worse than an error.
+      if (std::find(seen.begin(), seen.end(), key) != seen.end()) FailAt(kv.first, sub, "the key is given twice");
+      seen.push_back(key);
     }
     S::Fields(out, [&](const char* key, auto& field) {
       const YAML::Node& cn = n;
@@ -201,14 +210,16 @@ void Validate(const Scenario& s, const Decoder& d) {
   auto non_negative = [&](double v, const std::string& path) {
     if (!(v >= 0.0)) d.Fail(path, fmt::format("must be >= 0 (got {})", v));
   };
-  if (s.name.empty() || s.name.find('/') != std::string::npos || s.name == "." || s.name == "..") {
-    d.Fail("name", "must be a non-empty folder name without '/'");
-  }
+  const bool plain_name = !s.name.empty() && s.name != "." && s.name != ".." &&
+                          std::all_of(s.name.begin(), s.name.end(), [](char c) {
+                            return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+                          });
+  if (!plain_name) d.Fail("name", fmt::format("must be a folder name of letters, digits, '_', '-' and '.' (got '{}')", s.name));
   positive(s.duration_s, "duration_s");
   positive(s.physics.dt_s, "physics.dt_s");
   if (s.physics.dt_s > s.duration_s) d.Fail("physics.dt_s", "must not exceed duration_s");
   const double steps = s.duration_s / s.physics.dt_s;
-  if (std::abs(steps - std::round(steps)) > 1e-6 * steps) {
+  if (std::abs(steps - std::round(steps)) > 1e-6) {  // absolute, in steps: 1e-6 allows only rounding
     d.Fail("duration_s", fmt::format("must be a whole number of physics steps (duration_s / dt_s = {})", steps));
   }
   if (steps > 1e9) d.Fail("duration_s", "more than 1e9 physics steps");
@@ -221,8 +232,12 @@ void Validate(const Scenario& s, const Decoder& d) {
   non_negative(s.model.w_max_radps, "model.w_max_radps");
   non_negative(s.model.tau_motor_s, "model.tau_motor_s");
   non_negative(s.controller.rate_Hz, "controller.rate_Hz");
-  if (s.controller.rate_Hz * s.physics.dt_s > 1.0 + 1e-12) {
-    d.Fail("controller.rate_Hz", fmt::format("must not exceed the physics rate 1/dt_s = {} Hz", 1.0 / s.physics.dt_s));
+  if (s.controller.rate_Hz > 0.0) {
+    const double period_steps = 1.0 / (s.controller.rate_Hz * s.physics.dt_s);
+    if (period_steps < 1.0 - 1e-9 || std::abs(period_steps - std::round(period_steps)) > 1e-6) {
+      d.Fail("controller.rate_Hz", fmt::format("must be the physics rate 1/dt_s = {} Hz divided by a whole number "
+                                               "(got {} steps per update)", 1.0 / s.physics.dt_s, period_steps));
+    }
   }
   const AfcConfig& afc = s.controller.afc;
   if (!(afc.csens >= 0.0 && afc.csens <= 1.0)) {
@@ -273,9 +288,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<Override>& over
 }
 
 nlohmann::ordered_json ScenarioToJson(const Scenario& s) {
-  Json j = Encode(s);
-  j["model_file"] = s.model_file;
-  return j;
+  return Encode(s);
 }
 
 long long StepCount(const Scenario& s) { return std::llround(s.duration_s / s.physics.dt_s); }

@@ -136,6 +136,11 @@ std::string YamlTree::Where(const std::string& key_path) const {
   }
 }
 
+std::string YamlTree::WhereAt(const std::string& key_path, const YAML::Mark& mark) const {
+  const Source& src = SourceOf(key_path);
+  return src.parsed ? Location(src.name, mark) : src.name;
+}
+
 std::string YamlTree::FileOf(const std::string& key_path) const {
   const Source& src = SourceOf(key_path);
   return (!src.parsed || (!src.name.empty() && src.name.front() == '<')) ? std::string() : src.name;

@@ -27,6 +27,8 @@ class YamlTree {
   YAML::Node Find(const std::string& key_path) const;
   /// "FILE:LINE:COL" of the value at key_path (or of its nearest present parent), or "--set".
   std::string Where(const std::string& key_path) const;
+  /// Like Where, but at `mark` (a node of the subtree at key_path, e.g. a key rather than its value).
+  std::string WhereAt(const std::string& key_path, const YAML::Mark& mark) const;
   /// The file a key path's value came from, "" for an override or embedded text.
   std::string FileOf(const std::string& key_path) const;
   /// Whether a key path's value was given by an override (Set) rather than read from a file.

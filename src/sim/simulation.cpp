@@ -16,6 +16,8 @@ namespace xquad {
 namespace {
 
 constexpr double kDivergedRateRadps = 1000.0;  // SPEC §8: a body rate above this is divergence
+// Bullet caps a step's rotation at π/4 (ANGULAR_MOTION_THRESHOLD), silently; no plant's step means much beyond it.
+constexpr double kMaxRotationPerStepRad = M_PI / 4.0;
 
 bool Finite(const RigidState& s) {
   return s.p_WB_W.allFinite() && s.v_WB_W.allFinite() && s.q_WB.coeffs().allFinite() && s.w_WB_B.allFinite();
@@ -104,8 +106,9 @@ RunResult Simulate(const Scenario& s, LogSink* sink, const std::atomic<int>* sto
     const Eigen::Matrix3d R_WB = x.q_WB.toRotationMatrix();
     const Euler att = EulerFromRotation(R_WB);
 
-    // input.w_radps still holds the speeds applied over the previous step.
-    if (k % control_period == 0) u = controller.Update(gyro.Measure(x, att), ref, input.w_radps);
+    // input.w_radps still holds the speeds applied over the previous step. No update at the final sample:
+    // no step follows it, so its row repeats the last applied speeds.
+    if (k % control_period == 0 && k < n_steps) u = controller.Update(gyro.Measure(x, att), ref, input.w_radps);
     for (int i = 0; i < kRotorCount; ++i) input.w_radps[i] += motor_alpha * (u.w_radps[i] - input.w_radps[i]);
     SetDisturbance(s.disturbance, t, &input);
     const Eigen::Vector3d tau_dist_B = input.p_dist_B.cross(R_WB.transpose() * DisturbanceForce_W(input, R_WB));
@@ -114,7 +117,6 @@ RunResult Simulate(const Scenario& s, LogSink* sink, const std::atomic<int>* sto
     e_roll.push_back(ref.attitude.roll_rad - att.roll_rad);
     e_pitch.push_back(ref.attitude.pitch_rad - att.pitch_rad);
     e_yaw.push_back(WrapAngle(ref.attitude.yaw_rad - att.yaw_rad));
-    for (double w : input.w_radps) rotor_dev_sq += (w - result.hover_speed_radps) * (w - result.hover_speed_radps);
     if (u.saturated) ++result.saturated_steps;
     if (controller.has_afc()) tau_est_err_sq += (u.tau_est_B - tau_dist_B.head<2>()).cwiseAbs2();
     if (sink != nullptr && k % s.output.log_every == 0) {
@@ -132,11 +134,14 @@ RunResult Simulate(const Scenario& s, LogSink* sink, const std::atomic<int>* sto
       sink->Write(row);
     }
 
-    if (!Finite(x) || x.w_WB_B.cwiseAbs().maxCoeff() > kDivergedRateRadps) {
+    const bool too_fast = x.w_WB_B.cwiseAbs().maxCoeff() > kDivergedRateRadps;
+    const bool too_coarse = x.w_WB_B.norm() * dt >= kMaxRotationPerStepRad;
+    if (!Finite(x) || too_fast || too_coarse) {
       result.status = RunStatus::kDiverged;
       result.message = fmt::format(
-          "diverged at t = {} s: roll {} rad, pitch {} rad, yaw {} rad, body rates ({}, {}, {}) rad/s", t,
-          att.roll_rad, att.pitch_rad, att.yaw_rad, x.w_WB_B.x(), x.w_WB_B.y(), x.w_WB_B.z());
+          "diverged at t = {} s: roll {} rad, pitch {} rad, yaw {} rad, body rates ({}, {}, {}) rad/s{}", t,
+          att.roll_rad, att.pitch_rad, att.yaw_rad, x.w_WB_B.x(), x.w_WB_B.y(), x.w_WB_B.z(),
+          too_coarse && !too_fast ? fmt::format(" (|w|·dt_s >= pi/4: the step is too coarse for this rate)") : "");
       break;
     }
     if (k == n_steps) break;
@@ -145,6 +150,7 @@ RunResult Simulate(const Scenario& s, LogSink* sink, const std::atomic<int>* sto
       result.message = fmt::format("interrupted at t = {} s", t);
       break;
     }
+    for (double w : input.w_radps) rotor_dev_sq += (w - result.hover_speed_radps) * (w - result.hover_speed_radps);
     plant->Step(input, dt);
   }
 
@@ -153,7 +159,7 @@ RunResult Simulate(const Scenario& s, LogSink* sink, const std::atomic<int>* sto
   result.pitch = ComputeAxisMetrics(e_pitch, dt, s.metrics.band_rad);
   result.yaw = ComputeAxisMetrics(e_yaw, dt, s.metrics.band_rad);
   const double n = static_cast<double>(e_roll.size());
-  result.rotor_rms_deviation_radps = std::sqrt(rotor_dev_sq / (kRotorCount * n));
+  result.rotor_rms_deviation_radps = k > 0 ? std::sqrt(rotor_dev_sq / (kRotorCount * static_cast<double>(k))) : 0.0;
   if (controller.has_afc()) {
     result.tau_est_rms_error_x_Nm = std::sqrt(tau_est_err_sq.x() / n);
     result.tau_est_rms_error_y_Nm = std::sqrt(tau_est_err_sq.y() / n);

@@ -45,7 +45,7 @@ struct RunResult {
   long long steps = 0;           ///< physics steps taken
   std::string message;           ///< why it diverged or stopped; empty when ok
   AxisMetrics roll, pitch, yaw;
-  double rotor_rms_deviation_radps = 0.0;  ///< RMS over steps and rotors of w_i - w_hover
+  double rotor_rms_deviation_radps = 0.0;  ///< RMS over the steps taken and the rotors of w_i - w_hover
   double hover_speed_radps = 0.0;
   long long saturated_steps = 0;
   /// Where AFC runs: RMS over steps of estimated minus true disturbance torque, body x and y [N m].
