@@ -12,6 +12,7 @@ set(XQUAD_TESTS
   scenario_test
   simulation_test
   csv_test
+  output_dir_test
   rk4_test
   step_loop_alloc_test
   afc_test

@@ -16,8 +16,8 @@ namespace xquad {
 
 int RunCommand(const RunOptions& opt, const std::atomic<int>* stop) {
   std::vector<Override> overrides;
-  if (!opt.plant.empty()) overrides.push_back({"physics.plant", opt.plant});
   for (const std::string& text : opt.sets) overrides.push_back(ParseOverride(text));
+  if (!opt.plant.empty()) overrides.push_back({"physics.plant", opt.plant, "--plant"});  // last: it wins
   const Scenario scenario = LoadScenario(opt.scenario_path, overrides);
   const std::string out_dir =
       opt.out_dir.empty() ? (std::filesystem::path("results") / scenario.name).string() : opt.out_dir;

@@ -7,15 +7,29 @@
 
 #include <fmt/format.h>
 
+#include "scenario/input_error.h"
+
 namespace xquad {
 
 namespace fs = std::filesystem;
 
 OutputDir::OutputDir(const std::string& dir) : dir_(dir) {
-  fs::create_directories(dir_);
-  staging_ = (fs::path(dir_) / fmt::format(".staging-{}", ::getpid())).string();
-  fs::remove_all(staging_);
-  fs::create_directory(staging_);
+  // The staging folder sits beside the result folder (same file system, so Commit can rename), and the
+  // result folder itself is made only by Commit: a run that fails leaves no new folder behind.
+  const fs::path target = fs::path(dir_).lexically_normal();
+  const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  const std::string leaf = target.filename().empty() ? std::string("out") : target.filename().string();
+  staging_ = (parent / fmt::format(".{}.staging-{}", leaf, ::getpid())).string();
+  std::error_code ec;
+  if (fs::exists(target, ec) && !fs::is_directory(target, ec)) {
+    throw InputError(fmt::format("error: --out: {}: exists and is not a folder", dir_));
+  }
+  fs::create_directories(parent, ec);
+  if (!ec) {
+    fs::remove_all(staging_, ec);
+    fs::create_directory(staging_, ec);
+  }
+  if (ec) throw InputError(fmt::format("error: --out: {}: cannot write there: {}", dir_, ec.message()));
 }
 
 OutputDir::~OutputDir() {
@@ -26,10 +40,10 @@ OutputDir::~OutputDir() {
 std::string OutputDir::Staged(const std::string& file_name) const { return (fs::path(staging_) / file_name).string(); }
 
 void OutputDir::Commit() {
+  fs::create_directories(dir_);
   for (const fs::directory_entry& e : fs::directory_iterator(staging_)) {
     const fs::path target = fs::path(dir_) / e.path().filename();
-    if (fs::is_directory(target) && !fs::is_directory(e.path())) fs::remove_all(target);
-    if (e.is_directory()) fs::remove_all(target);
+    if (fs::is_directory(target)) fs::remove_all(target);
     fs::rename(e.path(), target);
   }
   fs::remove_all(staging_);

@@ -8,7 +8,8 @@ namespace xquad {
 
 class OutputDir {
  public:
-  /// Creates `dir` (if needed) and a fresh staging folder inside it.
+  /// Creates a fresh staging folder beside `dir` (and `dir`'s parent folders). Throws InputError naming
+  /// --out when that is impossible.
   explicit OutputDir(const std::string& dir);
   /// Removes the staging folder unless committed.
   ~OutputDir();
@@ -17,7 +18,7 @@ class OutputDir {
 
   /// Where to write `file_name` before Commit.
   std::string Staged(const std::string& file_name) const;
-  /// Moves every staged file into the folder, replacing files of the same name.
+  /// Creates the folder if needed and moves every staged file into it, replacing files of the same name.
   void Commit();
   const std::string& dir() const { return dir_; }
 
