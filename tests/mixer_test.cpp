@@ -34,9 +34,13 @@ TEST(Mixer, RoundTripsAllocation) {
     const MixResult mix = mixer.Mix(cmd);
     ASSERT_FALSE(mix.saturated);
     const Wrench back = Allocate(mixer.allocation(), mix.w_radps);
-    // 1e-12 relative to the thrust scale (10 N): the 4x4 inverse and sqrt/square lose a few ulps.
-    EXPECT_NEAR(back.u1_N, cmd.u1_N, 1e-12 * 10.0);
-    for (int i = 0; i < 3; ++i) EXPECT_NEAR(back.tau_B[i], cmd.tau_B[i], 1e-12 * 10.0) << "axis " << i;
+    // 1e-12 relative, per component, to the scale each passes through: w² of 8e5 rad²/s² carries a rounding
+    // of ~1e-16 relative, times the row's coefficient: kt·w² (10 N) for u1, kt·L·w² (2 N m) for roll and
+    // pitch, kd·w² (0.06 N m) for yaw. The 4x4 inverse and sqrt/square lose a few ulps of those.
+    const double w2 = HoverSpeedRadps(a) * HoverSpeedRadps(a);
+    const double scale[4] = {a.kt_Ns2 * w2, a.kt_Ns2 * a.arm_m * w2, a.kt_Ns2 * a.arm_m * w2, a.kd_Nms2 * w2};
+    EXPECT_NEAR(back.u1_N, cmd.u1_N, 1e-12 * scale[0]);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(back.tau_B[i], cmd.tau_B[i], 1e-12 * scale[i + 1]) << "axis " << i;
   }
 }
 

@@ -50,24 +50,36 @@ TEST(Simulation, ConstantDisturbanceSettlesAtThePdFixedPoint) {
   EXPECT_NEAR(sink.rows.back().attitude.roll_rad, phi_eq, 1e-6);
 }
 
-TEST(Simulation, SineDisturbanceAmplitudeMatchesTheForcedResponse) {
-  const Scenario s = PaperScenario("sine");
+// Largest |roll| over the last 5 s of a run.
+double LateRollPeakRad(const Scenario& s) {
   RecordingSink sink;
-  ASSERT_EQ(Simulate(s, &sink).status, RunStatus::kOk);
+  EXPECT_EQ(Simulate(s, &sink).status, RunStatus::kOk);
   double peak = 0.0;
   for (const LogRow& row : sink.rows) {
-    if (row.t_s >= 10.0) peak = std::max(peak, std::abs(row.attitude.roll_rad));
+    if (row.t_s >= s.duration_s - 5.0) peak = std::max(peak, std::abs(row.attitude.roll_rad));
   }
+  return peak;
+}
+
+TEST(Simulation, SineDisturbanceAmplitudeMatchesTheForcedResponse) {
+  const Scenario s = PaperScenario("sine");
+  const double peak = LateRollPeakRad(s);
+  // The nonlinear steady peak from the exact rigid-body model at dt = 0.1 ms (RK4; its own error is far
+  // below 1e-6 rad there): the reference the issue's 0.3997 rad comes from.
+  const double exact = LateRollPeakRad(PaperScenario("sine", {{"physics.plant", "rigid"}, {"physics.dt_s", "0.0001"}}));
+  EXPECT_NEAR(exact, 0.3997, 5e-5);  // the issue's number, to its four digits
+  // Bullet at dt = 1 ms: first-order error ≈ 0.6·dt rad (issue 3's convergence study) = 0.15% of the peak;
+  // ±0.5% (the issue's band) holds it with margin.
+  EXPECT_NEAR(peak, exact, 0.005 * exact);
   // Linear closed form A Loye / |KP - I ω² + j KD ω| = 0.409 rad; the cos φ lever arm lowers the
-  // nonlinear peak by ~2.3% to 0.3997 rad (issue 2). ±0.5% covers dt = 1 ms's first-order error.
+  // nonlinear peak below it, by ~2.3%.
   const double w = 2.0 * M_PI * s.disturbance.frequency_Hz;
   const double ixx = s.model.inertia_kgm2[0];
   const double linear = s.disturbance.amplitude_N * s.disturbance.offset_m[1] /
                         std::abs(std::complex<double>(s.controller.gains.roll.kp - ixx * w * w,
                                                       s.controller.gains.roll.kd * w));
   EXPECT_NEAR(linear, 0.409, 5e-4);
-  EXPECT_NEAR(peak, 0.3997, 0.005 * 0.3997);
-  EXPECT_LT(peak, linear);
+  EXPECT_NEAR(exact / linear, 1.0 - 0.023, 0.003);
 }
 
 TEST(Simulation, LockedTranslationGivesTheSameRollAsFreeTranslation) {
@@ -105,7 +117,10 @@ TEST(Simulation, SeedChangesTheNoiseAndOnlyThat) {
   Simulate(PaperScenario("sine", {{"sensors.gyro_noise_radps", "0.01"}, {"seed", "1"}}), &a);
   Simulate(PaperScenario("sine", {{"sensors.gyro_noise_radps", "0.01"}, {"seed", "2"}}), &b);
   EXPECT_NE(a.rows.back().attitude.roll_rad, b.rows.back().attitude.roll_rad);
-  EXPECT_NEAR(a.rows.back().attitude.roll_rad, b.rows.back().attitude.roll_rad, 0.01);  // same physics
+  // Same physics: white rate noise σ = 0.01 rad/s enters through KD as torque noise KD·σ at 1 kHz; the PD
+  // loop's roll response to it has σ ≈ KD σ sqrt(dt / (4 ζ ω_n³)) / Ixx ≈ 2e-4 rad, so two seeds differ by
+  // ~3e-4 rad; 0.01 rad is > 30σ of that, and far below the 0.4 rad the disturbance makes.
+  EXPECT_NEAR(a.rows.back().attitude.roll_rad, b.rows.back().attitude.roll_rad, 0.01);
 }
 
 TEST(Simulation, LogEveryKeepsEveryNthStep) {
