@@ -32,7 +32,7 @@ case "$check" in
     ;;
   interrupt_exits_130|terminate_exits_143)
     sig=INT want=130; [ "$check" = terminate_exits_143 ] && sig=TERM want=143
-    "$xquad" run --set duration_s=100000 --set output.log_every=1000 --out "$work/out" -q & pid=$!
+    "$xquad" run --set duration_s=10000 --set output.log_every=1000 --out "$work/out" -q & pid=$!
     sleep 1; kill -s "$sig" $pid; wait $pid; rc=$?
     [ $rc -eq $want ] || fail "exit $rc, want $want"
     grep -q '"status": "interrupted"' "$work/out/summary.json" || fail "summary status"

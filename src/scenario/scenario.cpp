@@ -222,7 +222,8 @@ void Validate(const Scenario& s, const Decoder& d) {
   if (std::abs(steps - std::round(steps)) > 1e-6) {  // absolute, in steps: 1e-6 allows only rounding
     d.Fail("duration_s", fmt::format("must be a whole number of physics steps (duration_s / dt_s = {})", steps));
   }
-  if (steps > 1e9) d.Fail("duration_s", "more than 1e9 physics steps");
+  // The metrics keep every step's error (24 bytes a step): 1e8 steps is 2.4 GB, a day of flight at 1 ms.
+  if (steps > 1e8) d.Fail("duration_s", fmt::format("{} physics steps; at most 1e8 (raise dt_s or shorten the run)", steps));
   positive(s.model.mass_kg, "model.mass_kg");
   positive(s.model.arm_m, "model.arm_m");
   positive(s.model.kt_Ns2, "model.kt_Ns2");
