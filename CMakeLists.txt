@@ -45,6 +45,9 @@ add_library(xquad_core
   src/sweep/sweep.cpp
   src/sim/parallel_for.cpp
   src/io/gnuplot.cpp
+  src/io/text_file.cpp
+  src/io/progress.cpp
+  src/scenario/suggest.cpp
   src/cli/paper_command.cpp
   src/cli/sweep_command.cpp
   src/disturbance/disturbance.cpp

@@ -21,6 +21,10 @@ set(XQUAD_TESTS
   rigid_plant_test
   paper_plant_test
   validate_test
+  yaml_tree_test
+  rotor_wrench_test
+  parallel_for_test
+  summary_test
 )
 foreach(t ${XQUAD_TESTS})
   add_executable(${t} ${t}.cpp)
@@ -42,7 +46,8 @@ add_test(NAME cli.validate_sine
   COMMAND xquad validate ${PROJECT_SOURCE_DIR}/scenarios/paper/sine.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/validate_sine -q)
 # CLI behaviour: exit codes, nothing written on bad input, determinism, signals (tests/cli_smoke.sh).
 foreach(check bad_input_writes_nothing failed_run_keeps_previous_results same_bytes_twice diverged_exits_3
-              interrupt_exits_130 terminate_exits_143)
+              interrupt_exits_130 terminate_exits_143
+              validate_exits_1_when_out_of_tolerance validate_bad_input_exits_2_writes_nothing plant_flag_wins_over_set)
   add_test(NAME cli.${check}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_smoke.sh ${check} $<TARGET_FILE:xquad> ${CMAKE_CURRENT_BINARY_DIR}/cli_${check})
 endforeach()

@@ -37,6 +37,38 @@ case "$check" in
     [ $rc -eq $want ] || fail "exit $rc, want $want"
     grep -q '"status": "interrupted"' "$work/out/summary.json" || fail "summary status"
     ;;
+  validate_exits_1_when_out_of_tolerance)
+    # The default's sine case under PDAFC 0.18: bullet vs rigid drifts apart in yaw past the tolerance from about
+    # 11.9 s on (5 s passes), so 15 s (the paper's run length) fails with a margin.
+    printf '%s\n' 'name: defval' 'model: tamami2014.yaml' \
+      'controller: {type: pd_afc, afc: {form: paper, csens: 0.18}}' 'disturbance: {waveform: sine}' \
+      'duration_s: 15' > "$work/defval.yaml"
+    "$xquad" validate "$work/defval.yaml" --out "$work/out" -q 2>"$work/err"; rc=$?
+    [ $rc -eq 1 ] || fail "exit $rc, want 1: $(cat "$work/err")"
+    [ -s "$work/out/validation.json" ] || fail "no validation.json"
+    [ -s "$work/out/report.md" ] || fail "no report.md"
+    grep -q '"passed": false' "$work/out/validation.json" || fail "validation.json does not say passed: false"
+    ;;
+  validate_bad_input_exits_2_writes_nothing)
+    src=$(cd "$(dirname "$0")/.." && pwd)
+    cd "$work" || fail "cd"  # so that a default results/ folder would show up here too
+    "$xquad" validate "$src/scenarios/paper/sine.yaml" --set controller.rol.kp=1 --out "$work/out" 2>"$work/err"; rc=$?
+    [ $rc -eq 2 ] || fail "unknown key: exit $rc, want 2"
+    grep -q "^error: --set: controller.rol: unknown key" "$work/err" || fail "message: $(cat "$work/err")"
+    "$xquad" validate "$work/missing.yaml" --out "$work/out" 2>"$work/err"; rc=$?
+    [ $rc -eq 2 ] || fail "missing file: exit $rc, want 2"
+    [ -z "$(ls -A "$work" | grep -v '^err$')" ] || fail "bad input wrote: $(ls -A "$work")"
+    ;;
+  plant_flag_wins_over_set)
+    # Whichever order they come in, --plant beats --set physics.plant.
+    "$xquad" run --set physics.plant=rigid --plant paper --set duration_s=0.1 --out "$work/a" -q || fail "run a failed"
+    "$xquad" run --plant paper --set physics.plant=rigid --set duration_s=0.1 --out "$work/b" -q || fail "run b failed"
+    for d in a b; do
+      # scenario.physics.plant is the summary's only "plant" key.
+      [ "$(grep -c '"plant":' "$work/$d/summary.json")" -eq 1 ] || fail "$d: expected one plant key"
+      grep -q '"plant": "paper"' "$work/$d/summary.json" || fail "$d: $(grep '"plant":' "$work/$d/summary.json")"
+    done
+    ;;
   *) fail "unknown check" ;;
 esac
 echo "ok: $check"

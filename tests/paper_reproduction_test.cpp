@@ -1,26 +1,22 @@
 #include "paper/paper_reproduction.h"
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "cli/run_command.h"
+#include "io/text_file.h"
 
 namespace xquad {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string ReadFile(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
 
 std::vector<std::vector<std::string>> ParseCsv(const std::string& text) {
   std::vector<std::vector<std::string>> rows;
@@ -37,42 +33,50 @@ std::vector<std::vector<std::string>> ParseCsv(const std::string& text) {
   return rows;
 }
 
-// One reproduction for the whole suite (20 runs of 15 s), without drawing figures.
-class PaperReproduction : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    dir_ = new fs::path(fs::temp_directory_path() / "xquad_paper_test_j2");
-    PaperOptions o;
-    o.out_dir = dir_->string();
-    o.jobs = 2;
-    o.progress = false;
-    o.figures = false;
-    summary_ = new PaperSummary(ReproducePaper(o, nullptr));
+// A folder of this test alone: ctest runs each test in its own process, several at once.
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = fs::temp_directory_path() / ("xquad_paper_test_" + std::string(info->name()) + "_" +
+                                         std::to_string(::getpid()));
+    fs::remove_all(path_);
+    fs::create_directories(path_);
   }
-  static void TearDownTestSuite() {
-    delete summary_;
-    delete dir_;
-  }
-  static fs::path* dir_;
-  static PaperSummary* summary_;
-};
-fs::path* PaperReproduction::dir_ = nullptr;
-PaperSummary* PaperReproduction::summary_ = nullptr;
+  ~TempDir() { fs::remove_all(path_); }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  fs::path operator/(const std::string& name) const { return path_ / name; }
 
-TEST_F(PaperReproduction, RowsAreSpecSection7PlusTorqueForm) {
+ private:
+  fs::path path_;
+};
+
+// The 20 runs of 15 s into `dir`, without drawing figures.
+PaperSummary Reproduce(const fs::path& dir, int jobs) {
+  PaperOptions o;
+  o.out_dir = dir.string();
+  o.jobs = jobs;
+  o.progress = false;
+  o.figures = false;
+  return ReproducePaper(o, nullptr);
+}
+
+TEST(PaperReproduction, RowsAreSpecSection7PlusTorqueForm) {
   const std::vector<PaperRun> runs = PaperRuns();
   ASSERT_EQ(runs.size(), 20u);
   int with_paper_numbers = 0;
   for (const PaperRun& r : runs) with_paper_numbers += r.paper_rms_error_rad ? 1 : 0;
   EXPECT_EQ(with_paper_numbers, 16);
-  EXPECT_EQ(summary_->runs, 20);
-  EXPECT_EQ(summary_->diverged, 0);
-  EXPECT_EQ(summary_->claims.size(), 6u);
 }
 
 // Every number of paper_table.csv is what `xquad run scenarios/paper/<d>.yaml --set ...` writes to summary.json.
-TEST_F(PaperReproduction, CsvNumbersEqualXquadRun) {
-  const auto table = ParseCsv(ReadFile(*dir_ / "paper_table.csv"));
+TEST(PaperReproduction, CsvNumbersEqualXquadRun) {
+  const TempDir dir;
+  const PaperSummary summary = Reproduce(dir / "paper", 2);
+  ASSERT_EQ(summary.runs, 20);
+  ASSERT_EQ(summary.diverged, 0);
+  const auto table = ParseCsv(ReadTextFile((dir / "paper/paper_table.csv").string()));
   const std::vector<PaperRun> runs = PaperRuns();
   ASSERT_EQ(table.size(), runs.size() + 1);
   const std::vector<std::string>& header = table[0];
@@ -84,11 +88,11 @@ TEST_F(PaperReproduction, CsvNumbersEqualXquadRun) {
   for (size_t i = 0; i < runs.size(); ++i) {
     RunOptions opt;
     opt.scenario_path = PaperScenarioPath(runs[i].disturbance);
-    opt.out_dir = (fs::temp_directory_path() / "xquad_paper_test_run").string();
+    opt.out_dir = (dir / "run").string();
     opt.quiet = true;
     for (const Override& o : runs[i].overrides) opt.sets.push_back(o.key_path + "=" + o.yaml_value);
     ASSERT_EQ(RunCommand(opt, nullptr), kExitOk);
-    const auto j = nlohmann::json::parse(ReadFile(fs::path(opt.out_dir) / "summary.json"));
+    const auto j = nlohmann::json::parse(ReadTextFile((dir / "run/summary.json").string()));
     const auto& row = table[i + 1];
     auto expect_equal = [&](const std::string& column, const nlohmann::json& v) {
       const std::string& cell = row[col(column)];
@@ -112,27 +116,28 @@ TEST_F(PaperReproduction, CsvNumbersEqualXquadRun) {
   }
 }
 
-// -j changes no byte: the same tables and figure data from one thread as from two.
-TEST_F(PaperReproduction, OutputIndependentOfJobs) {
-  const fs::path serial = fs::temp_directory_path() / "xquad_paper_test_j1";
-  PaperOptions o;
-  o.out_dir = serial.string();
-  o.jobs = 1;
-  o.progress = false;
-  o.figures = false;
-  ReproducePaper(o, nullptr);
+// -j changes no byte: the same tables and figure data from one thread as from three.
+TEST(PaperReproduction, OutputIndependentOfJobs) {
+  const TempDir dir;
+  Reproduce(dir / "j1", 1);
+  Reproduce(dir / "j3", 3);
   for (const char* f : {"paper_table.csv", "paper_table.md", "fig_constant.csv", "fig_sine.csv", "fig_sawtooth.csv",
                         "fig_square.csv", "fig_afc_chatter_w.csv", "fig_afc_chatter_yaw.csv", "fig_sine.gp"}) {
-    EXPECT_EQ(ReadFile(serial / f), ReadFile(*dir_ / f)) << f;
+    EXPECT_EQ(ReadTextFile((dir / "j1" / f).string()), ReadTextFile((dir / "j3" / f).string())) << f;
   }
 }
 
-TEST_F(PaperReproduction, TableHasOneLinePerClaim) {
-  const std::string md = ReadFile(*dir_ / "paper_table.md");
+// The claim check needs no runs: made-up outcomes (all metrics 0) still give one verdict line per claim.
+TEST(PaperReproduction, TableHasOneLinePerClaim) {
+  const std::vector<PaperRun> runs = PaperRuns();
+  const std::vector<PaperRunOutcome> outcomes(runs.size());
+  const std::vector<ClaimCheck> claims = CheckClaims(runs, outcomes);
+  EXPECT_EQ(claims.size(), 6u);  // SPEC §7: AFC beats PD, 0.15 best and settled in 5 s (constant), 0.18 best x3
+  const std::string md = PaperTableMarkdown(runs, outcomes);
   size_t lines = 0;
   for (size_t p = md.find("**holds**"); p != std::string::npos; p = md.find("**holds**", p + 1)) ++lines;
   for (size_t p = md.find("**does not hold**"); p != std::string::npos; p = md.find("**does not hold**", p + 1)) ++lines;
-  EXPECT_EQ(lines, summary_->claims.size());
+  EXPECT_EQ(lines, claims.size());
 }
 
 }  // namespace

@@ -1,11 +1,18 @@
 #include "sweep/sweep.h"
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <unistd.h>
 
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <sstream>
+#include <utility>
+
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "io/text_file.h"
 #include "scenario/input_error.h"
 
 namespace xquad {
@@ -13,18 +20,65 @@ namespace {
 
 namespace fs = std::filesystem;
 const std::string kSource = XQUAD_SOURCE_DIR;
+const std::string kBase = kSource + "/scenarios/paper/constant.yaml";
 
-std::string WriteSweep(const std::string& name, const std::string& text) {
-  const fs::path p = fs::temp_directory_path() / name;
-  std::ofstream(p) << text;
-  return p.string();
+// A folder of this test alone: ctest runs each test in its own process, several at once.
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = fs::temp_directory_path() / ("xquad_sweep_test_" + std::string(info->name()) + "_" +
+                                         std::to_string(::getpid()));
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+
+  std::string Write(const std::string& name, const std::string& text) const {
+    const std::string p = (path_ / name).string();
+    WriteTextFile(p, text);
+    return p;
+  }
+  std::string operator/(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  fs::path path_;
+};
+
+// The message of the InputError that `f` throws, or "no error".
+std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
 }
 
-std::string ReadFile(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
+SweepOptions Quiet(const std::string& out_dir, int jobs) {
+  SweepOptions o;
+  o.out_dir = out_dir;
+  o.jobs = jobs;
+  o.progress = false;
+  o.figures = false;
+  return o;
+}
+
+std::vector<std::vector<std::string>> ParseCsv(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::stringstream ss(text);
+  std::string line;
+  while (std::getline(ss, line)) {
+    std::vector<std::string> f;
+    size_t start = 0;
+    for (size_t i = 0; i <= line.size(); ++i) {
+      if (i == line.size() || line[i] == ',') { f.push_back(line.substr(start, i - start)); start = i + 1; }
+    }
+    rows.push_back(f);
+  }
+  return rows;
 }
 
 TEST(Sweep, RangeRoundsTo12SignificantDigits) {
@@ -37,7 +91,7 @@ TEST(Sweep, RangeRoundsTo12SignificantDigits) {
 
 TEST(Sweep, FirstKeyVariesSlowest) {
   Sweep s;
-  s.grid = {{"a", {"x", "y"}}, {"b", {"1", "2", "3"}}};
+  s.grid = {{"a", {"x", "y"}, {}}, {"b", {"1", "2", "3"}, {}}};
   ASSERT_EQ(CaseCount(s), 6);
   EXPECT_EQ(CaseValues(s, 0), (std::vector<std::string>{"x", "1"}));
   EXPECT_EQ(CaseValues(s, 2), (std::vector<std::string>{"x", "3"}));
@@ -56,31 +110,164 @@ TEST(Sweep, CsensFileCoversFourDisturbancesBy31Values) {
   EXPECT_EQ(o[o.size() - 2].yaml_value, "sine");
 }
 
-// results.csv: one row per case in case order, each the metrics of that case run alone.
-TEST(Sweep, ResultsRowsEqualSingleRunsInCaseOrder) {
-  const std::string path = WriteSweep("xquad_sweep_test.yaml",
-                                      "base: " + kSource + "/scenarios/paper/constant.yaml\n"
-                                      "set: {duration_s: 0.5, controller.type: pd_afc}\n"
-                                      "grid:\n  controller.afc.csens: [0, 0.18]\n");
-  // base is relative to the sweep file's folder; an absolute path stays as it is.
-  const Sweep s = LoadSweep(path);
-  SweepOptions o;
-  o.out_dir = (fs::temp_directory_path() / "xquad_sweep_test_out").string();
-  o.progress = false;
-  o.figures = false;
-  RunSweep(s, o, nullptr);
-  std::string expected = "";
-  for (const std::string& c : ResultsColumns(s)) expected += (expected.empty() ? "" : ",") + c;
-  expected += "\n";
-  for (long long i = 0; i < CaseCount(s); ++i) {
-    expected += ResultsRow(s, i, Simulate(LoadScenario(s.base_path, CaseOverrides(s, i)), nullptr)) + "\n";
+// The metric columns of results.csv, each read straight from a RunResult (not through the sweep code).
+using Metric = std::function<std::optional<double>(const RunResult&)>;
+std::vector<std::pair<std::string, Metric>> ExpectedMetrics() {
+  std::vector<std::pair<std::string, Metric>> m;
+  const std::pair<const char*, const AxisMetrics RunResult::*> axes[] = {
+      {"roll", &RunResult::roll}, {"pitch", &RunResult::pitch}, {"yaw", &RunResult::yaw}};
+  for (const auto& [name, axis] : axes) {
+    const std::string a = name;
+    m.emplace_back(a + "_max_abs_error_rad", [axis](const RunResult& r) { return (r.*axis).max_abs_error_rad; });
+    m.emplace_back(a + "_rms_error_rad", [axis](const RunResult& r) { return (r.*axis).rms_error_rad; });
+    m.emplace_back(a + "_settling_time_s", [axis](const RunResult& r) { return (r.*axis).settling_time_s; });
+    m.emplace_back(a + "_settling_to_final_s", [axis](const RunResult& r) { return (r.*axis).settling_to_final_s; });
+    m.emplace_back(a + "_steady_state_error_rad",
+                   [axis](const RunResult& r) { return (r.*axis).steady_state_error_rad; });
   }
-  EXPECT_EQ(ReadFile(fs::path(o.out_dir) / "results.csv"), expected);
+  m.emplace_back("rotor_rms_deviation_radps", [](const RunResult& r) { return r.rotor_rms_deviation_radps; });
+  m.emplace_back("saturated_steps", [](const RunResult& r) { return static_cast<double>(r.saturated_steps); });
+  m.emplace_back("tau_est_rms_error_x_Nm", [](const RunResult& r) { return r.tau_est_rms_error_x_Nm; });
+  m.emplace_back("tau_est_rms_error_y_Nm", [](const RunResult& r) { return r.tau_est_rms_error_y_Nm; });
+  m.emplace_back("steps", [](const RunResult& r) { return static_cast<double>(r.steps); });
+  return m;
 }
 
-TEST(Sweep, UnknownKeyIsInputError) {
-  const std::string path = WriteSweep("xquad_sweep_bad.yaml", "base: x.yaml\ngird: {}\n");
-  EXPECT_THROW(LoadSweep(path), InputError);
+// results.csv: one row per case in case order (first key slowest), each holding the grid values as written and
+// exactly the metrics of that case run alone with Simulate.
+TEST(Sweep, ResultsRowsEqualSingleRunsInCaseOrder) {
+  const TempDir dir;
+  const std::string path = dir.Write("s.yaml", "base: " + kBase + "\n"
+                                               "set: {duration_s: 0.5, controller.type: pd_afc}\n"
+                                               "grid:\n"
+                                               "  disturbance.waveform: [sine, square]\n"
+                                               "  controller.afc.csens: [0, 0.18]\n");
+  RunSweep(LoadSweep(path), Quiet(dir / "out", 2), nullptr);
+  const auto table = ParseCsv(ReadTextFile(dir / "out/results.csv"));
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"sine", "0"}, {"sine", "0.18"}, {"square", "0"}, {"square", "0.18"}};
+  ASSERT_EQ(table.size(), cases.size() + 1);
+  const std::vector<std::string>& header = table[0];
+  const auto metrics = ExpectedMetrics();
+  ASSERT_EQ(header.size(), 4 + metrics.size());  // case, 2 grid keys, status, the metrics
+  auto col = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    EXPECT_NE(it, header.end()) << name;
+    return static_cast<size_t>(it - header.begin());
+  };
+  for (size_t i = 0; i < cases.size(); ++i) {
+    const RunResult r = Simulate(LoadScenario(kBase, {{"duration_s", "0.5"},
+                                                      {"controller.type", "pd_afc"},
+                                                      {"disturbance.waveform", cases[i].first},
+                                                      {"controller.afc.csens", cases[i].second}}),
+                                 nullptr);
+    const std::vector<std::string>& row = table[i + 1];
+    ASSERT_EQ(row.size(), header.size());
+    EXPECT_EQ(row[col("case")], std::to_string(i));
+    EXPECT_EQ(row[col("disturbance.waveform")], cases[i].first);
+    EXPECT_EQ(row[col("controller.afc.csens")], cases[i].second);
+    ASSERT_EQ(r.status, RunStatus::kOk);
+    EXPECT_EQ(row[col("status")], "ok");
+    for (const auto& [name, metric] : metrics) {
+      const std::optional<double> v = metric(r);
+      const std::string& cell = row[col(name)];
+      if (!v) {
+        EXPECT_EQ(cell, "") << name << ", case " << i;
+      } else {
+        EXPECT_EQ(std::strtod(cell.c_str(), nullptr), *v) << name << ", case " << i;  // exact: round-trip text
+      }
+    }
+  }
+}
+
+// -j changes no byte of results.csv (SPEC §8).
+TEST(Sweep, ResultsCsvIsTheSameBytesForOneAndThreeJobs) {
+  const TempDir dir;
+  const Sweep s = LoadSweep(dir.Write("s.yaml", "base: " + kBase + "\n"
+                                                "set: {duration_s: 0.3, controller.type: pd_afc}\n"
+                                                "grid:\n"
+                                                "  disturbance.waveform: [sine, sawtooth]\n"
+                                                "  controller.afc.csens: {from: 0, to: 0.2, step: 0.1}\n"));
+  ASSERT_EQ(CaseCount(s), 6);
+  RunSweep(s, Quiet(dir / "j1", 1), nullptr);
+  RunSweep(s, Quiet(dir / "j3", 3), nullptr);
+  EXPECT_EQ(ReadTextFile(dir / "j1/results.csv"), ReadTextFile(dir / "j3/results.csv"));
+}
+
+// Every mistake in a sweep file reads `error: FILE:LINE:COL: key.path: what`, at the offending node.
+TEST(Sweep, BadFileErrorsNameFileLineColumnAndKey) {
+  const TempDir dir;
+  const std::string base = "base: " + kBase + "\n";
+  const std::pair<std::string, std::string> cases[] = {
+      {base + "[a, b]: 1\n", "2:1: [a, b]: a key must be a plain name, not a list, map or empty"},
+      {base + "name: [a]\n", "2:7: name: expected a folder name (the default result folder is results/<name>)"},
+      {base + "name: a/b\n", "2:7: name: 'a/b' is not a folder name (no '/', not empty, '.' or '..')"},
+      {base + "grid: {duration_s: [1]}\nplot: {x: [1], y: [steps]}\n", "3:11: plot.x: expected a grid key"},
+      {base + "grid: {duration_s: [1]}\nplot: {x: seed, y: [steps]}\n",
+       "3:11: plot.x: 'seed' is not a grid key (grid keys: duration_s)"},
+      {base + "grid:\n  duration_s: {from: 0, to: 1}\n",
+       "3:15: grid.duration_s.step: required: the step between values"},
+      {base + "grid:\n  duration_s: {from: 0, to: 1, step: 0}\n", "3:38: grid.duration_s.step: must be > 0"},
+      {base + "grid:\n  duration_s: []\n", "3:15: grid.duration_s: no values"},
+      {base + "grid:\n  duration_s: 1\n", "3:15: grid.duration_s: expected a list of values or {from, to, step}"},
+      {base + "set:\n  duration_s: 1\n  duration_s: 2\n", "4:3: set.duration_s: the key is given twice"},
+      {base + "base: x.yaml\n", "2:1: base: the key is given twice"},
+      {"grid: {duration_s: [1]}\n", "1:1: base: required: the base scenario file"},
+      {"base: nofile.yaml\n",
+       fmt::format("1:7: base: no file '{}' (a relative path starts at the sweep file's folder)", dir / "nofile.yaml")},
+  };
+  for (const auto& [text, expected] : cases) {
+    const std::string path = dir.Write("bad.yaml", text);
+    EXPECT_EQ(ErrorOf([&] { LoadSweep(path); }), "error: " + path + ":" + expected) << text;
+  }
+}
+
+TEST(Sweep, UnknownKeySuggestsTheNearest) {
+  const TempDir dir;
+  const std::string path = dir.Write("bad.yaml", "base: " + kBase + "\ngird: {}\n");
+  EXPECT_EQ(ErrorOf([&] { LoadSweep(path); }), "error: " + path + ":2:1: gird: unknown key (did you mean 'grid'?)");
+}
+
+// A bad `set` entry or grid value is blamed on its place in the sweep file, not on --set; nothing is written.
+TEST(Sweep, SetAndGridErrorsPointAtTheSweepFile) {
+  const TempDir dir;
+  const std::string set_path = dir.Write("set.yaml", "base: " + kBase + "\nset:\n  controller.rol.kp: 1\n");
+  EXPECT_EQ(ErrorOf([&] { RunSweep(LoadSweep(set_path), Quiet(dir / "out", 1), nullptr); }),
+            "error: " + set_path + ":3:3: controller.rol: unknown key (did you mean 'roll'?) (sweep case 0)");
+  const std::string grid_path = dir.Write("grid.yaml", "base: " + kBase + "\ngrid:\n  controller.roll.kp: [1, x]\n");
+  EXPECT_EQ(ErrorOf([&] { RunSweep(LoadSweep(grid_path), Quiet(dir / "out", 1), nullptr); }),
+            "error: " + grid_path + ":3:27: controller.roll.kp: expected a number, got 'x' (sweep case 1)");
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+// One key inside another (or one key twice across set and grid) would label results.csv with values the case
+// did not run: an error naming both keys and where they are.
+TEST(Sweep, OverlappingKeysAreRejected) {
+  const TempDir dir;
+  const std::string nested = dir.Write("nested.yaml", "base: " + kBase + "\ngrid:\n  controller.roll.kp: [1, 2]\n"
+                                                      "  controller.roll: [{kp: 3}]\n");
+  EXPECT_EQ(ErrorOf([&] { LoadSweep(nested); }),
+            "error: " + nested + ":4:3: grid.controller.roll: overlaps grid.controller.roll.kp at " + nested +
+                ":3:3: one key holds the other, so one would overwrite the other; give each key once, and no key "
+                "inside another");
+  const std::string twice = dir.Write("twice.yaml", "base: " + kBase + "\nset: {controller.roll.kp: 1}\n"
+                                                    "grid:\n  controller.roll.kp: [1, 2]\n");
+  EXPECT_EQ(ErrorOf([&] { LoadSweep(twice); }),
+            "error: " + twice + ":4:3: grid.controller.roll.kp: overlaps set.controller.roll.kp at " + twice +
+                ":2:7: the same key twice; give each key once, and no key inside another");
+  // A prefix only at a dot: disturbance.start and disturbance.start_s are different keys.
+  const std::string apart = dir.Write("apart.yaml", "base: " + kBase + "\nset: {disturbance.start_s: 1}\n"
+                                                    "grid:\n  disturbance.start: [1]\n");
+  EXPECT_EQ(ErrorOf([&] { LoadSweep(apart); }), "no error");
+}
+
+// `model` (a file) and `model.X` may be combined: LoadScenario applies `model` before any `model.X`.
+TEST(Sweep, ModelFileWithModelKeysIsNoOverlap) {
+  const TempDir dir;
+  const std::string path = dir.Write("s.yaml", "base: " + kBase + "\nset: {model.mass_kg: 1.5}\n"
+                                               "grid:\n  model: [tamami2014.yaml]\n");
+  const Sweep s = LoadSweep(path);
+  EXPECT_EQ(LoadScenario(s.base_path, CaseOverrides(s, 0)).model.mass_kg, 1.5);
 }
 
 }  // namespace

@@ -1,9 +1,9 @@
 #include "cli/paper_command.h"
 
-#include <csignal>
 #include <cstdio>
 
 #include "cli/run_command.h"
+#include "io/progress.h"
 #include "paper/paper_reproduction.h"
 
 namespace xquad {
@@ -15,7 +15,7 @@ int PaperCommand(const PaperCommandOptions& opt, const std::atomic<int>* stop) {
   const PaperSummary s = ReproducePaper(p, stop);
   if (s.interrupted) {
     std::fprintf(stderr, "paper: interrupted; %s left as it was\n", opt.out_dir.c_str());
-    return 128 + (stop != nullptr && stop->load() != 0 ? stop->load() : SIGINT);
+    return StoppedExitCode(stop);
   }
   int holding = 0;
   for (const ClaimCheck& c : s.claims) holding += c.holds ? 1 : 0;

@@ -1,9 +1,9 @@
 #include "cli/sweep_command.h"
 
-#include <csignal>
 #include <cstdio>
 
 #include "cli/run_command.h"
+#include "io/progress.h"
 #include "sweep/sweep.h"
 
 namespace xquad {
@@ -16,7 +16,7 @@ int SweepCommand(const SweepCommandOptions& opt, const std::atomic<int>* stop) {
   const SweepSummary s = RunSweep(sweep, o, stop);
   if (s.interrupted) {
     std::fprintf(stderr, "sweep: interrupted; %s left as it was\n", s.out_dir.c_str());
-    return 128 + (stop != nullptr && stop->load() != 0 ? stop->load() : SIGINT);
+    return StoppedExitCode(stop);
   }
   std::fprintf(stderr, "sweep %s: %lld cases (%lld diverged) -> %s/results.csv\n", sweep.name.c_str(), s.cases,
                s.diverged, s.out_dir.c_str());

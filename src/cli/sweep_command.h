@@ -9,7 +9,7 @@ namespace xquad {
 struct SweepCommandOptions {
   std::string sweep_path;
   std::string out_dir;  ///< empty: results/<sweep name>
-  int jobs = 1;
+  int jobs = 1;          ///< cases at once (the CLI takes 1 to 256); outputs are the same bytes whatever it is
 };
 
 /// Runs the sweep; returns the exit code (0 also when cases diverged: that is a result; 128 + signal when

@@ -3,12 +3,11 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <stdexcept>
 
 #include "cli/run_command.h"
 #include "io/output_dir.h"
 #include "io/summary.h"
+#include "io/text_file.h"
 #include "scenario/scenario.h"
 #include "validate/validate.h"
 
@@ -31,12 +30,7 @@ int ValidateCommand(const ValidateOptions& opt, const std::atomic<int>* stop) {
   const std::string report = ValidationReport(scenario, result);
   OutputDir out(out_dir);
   WriteJsonFile(out.Staged("validation.json"), ValidationJson(scenario, result));
-  {
-    std::ofstream md(out.Staged("report.md"), std::ios::binary);
-    md << report;
-    md.close();
-    if (!md) throw std::runtime_error("cannot write " + out.Staged("report.md"));
-  }
+  WriteTextFile(out.Staged("report.md"), report);
   out.Commit();
 
   if (!opt.quiet) std::fputs(report.c_str(), stdout);

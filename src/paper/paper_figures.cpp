@@ -2,14 +2,13 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
-#include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "io/csv.h"
 #include "io/gnuplot.h"
+#include "io/text_file.h"
 
 namespace xquad {
 namespace {
@@ -29,12 +28,6 @@ const FigureInfo kFigures[] = {
     {"sawtooth", "Sawtooth disturbance, 0.2 N, 0.4 Hz (cf. paper Fig. 9)"},
     {"square", "Square disturbance, 0.2 N, 0.4 Hz (cf. paper Fig. 10)"},
 };
-
-void WriteText(const fs::path& path, const std::string& text) {
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-  if (!f.flush()) throw std::runtime_error("cannot write " + path.string());
-}
 
 // A column of a table of traces: NaN (gnuplot: no point) past a run's end, e.g. after divergence.
 double At(const std::vector<double>& v, size_t i) {
@@ -113,13 +106,13 @@ void WritePaperFigures(const std::vector<PaperRun>& runs, const std::vector<Pape
     }
     if (names.empty()) continue;
     const std::string stem = fmt::format("fig_{}", fig.disturbance);
-    WriteText(base / (stem + ".csv"), TraceCsv(names, t, y));
+    WriteTextFile((base / (stem + ".csv")).string(), TraceCsv(names, t, y));
     std::string gp = fmt::format(fmt::runtime(kPreamble), fmt::arg("gp", stem + ".gp"), fmt::arg("png", stem + ".png"),
                                  fmt::arg("size", "960,560"));
     gp += fmt::format("set title {}\nset xlabel 'Time (s)'\nset ylabel 'Roll error (rad)'\nset key top right\n",
                       GnuplotQuote(fig.title));
     gp += "plot " + PlotLines(stem + ".csv", names, "lines lw 1.5");
-    WriteText(base / (stem + ".gp"), gp);
+    WriteTextFile((base / (stem + ".gp")).string(), gp);
     scripts.push_back(stem + ".gp");
   }
 
@@ -137,8 +130,8 @@ void WritePaperFigures(const std::vector<PaperRun>& runs, const std::vector<Pape
     }
     if (!names.empty()) {
       const std::string stem = "fig_afc_chatter";
-      WriteText(base / (stem + "_w.csv"), TraceCsv(names, zt, zw));
-      WriteText(base / (stem + "_yaw.csv"), TraceCsv(names, t, yaw));
+      WriteTextFile((base / (stem + "_w.csv")).string(), TraceCsv(names, zt, zw));
+      WriteTextFile((base / (stem + "_yaw.csv")).string(), TraceCsv(names, t, yaw));
       std::string gp = fmt::format(fmt::runtime(kPreamble), fmt::arg("gp", stem + ".gp"), fmt::arg("png", stem + ".png"),
                                    fmt::arg("size", "960,820"));
       gp += "set multiplot layout 2,1 title 'Paper-form AFC under the sine disturbance: the literal eqs. 19-23 chatter'\n"
@@ -148,7 +141,7 @@ void WritePaperFigures(const std::vector<PaperRun>& runs, const std::vector<Pape
       gp += "set title 'Yaw over the run (PD alone keeps yaw at 0)'\nset ylabel 'Yaw (rad)'\nset key top left\n";
       gp += "plot " + PlotLines(stem + "_yaw.csv", names, "lines lw 1.5");
       gp += "unset multiplot\n";
-      WriteText(base / (stem + ".gp"), gp);
+      WriteTextFile((base / (stem + ".gp")).string(), gp);
       scripts.push_back(stem + ".gp");
     }
   }

@@ -1,16 +1,16 @@
 #include "paper/paper_reproduction.h"
 
 #include <algorithm>
-#include <cstdio>
+#include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <mutex>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "io/csv.h"
 #include "io/output_dir.h"
+#include "io/progress.h"
+#include "io/text_file.h"
 #include "paper/paper_figures.h"
 #include "sim/parallel_for.h"
 
@@ -34,9 +34,6 @@ const PaperCell kPaperNumbers[4][4] = {
     {{0.575, 0.317}, {0.315, 0.170}, {0.272, 0.128}, {0.190, 0.092}},  // square
 };
 
-std::string Num(double v) { return FormatShortest(v); }
-std::string Num(const std::optional<double>& v) { return v ? FormatShortest(*v) : std::string(); }
-
 // Three decimals like the paper's table; small values keep two significant digits.
 std::string Short(double v) { return std::abs(v) >= 0.01 ? fmt::format("{:.3f}", v) : fmt::format("{:.2g}", v); }
 
@@ -46,6 +43,80 @@ int Find(const std::vector<PaperRun>& runs, const std::string& disturbance, cons
     if (runs[i].disturbance == disturbance && runs[i].label == label) return static_cast<int>(i);
   }
   return -1;
+}
+
+// The runs and what they gave, looked up by disturbance and column label.
+struct Results {
+  const std::vector<PaperRun>& runs;
+  const std::vector<PaperRunOutcome>& out;
+
+  const RunResult& At(const std::string& disturbance, const std::string& label) const {
+    const int i = Find(runs, disturbance, label);
+    if (i < 0) throw std::logic_error("paper reproduction: no row " + disturbance + " / " + label);
+    return out[static_cast<size_t>(i)].result;
+  }
+};
+
+// PDAFC beats PD in every case: lower max and lower RMS than PD, all four cases, all three Csens.
+ClaimCheck AfcBeatsPd(const Results& res) {
+  std::vector<std::string> fails;
+  int wins = 0;
+  for (const char* d : kDisturbances) {
+    const RunResult& pd = res.At(d, "PD");
+    for (const char* cs : kCsens) {
+      const RunResult& r = res.At(d, fmt::format("PDAFC {}", cs));
+      if (r.roll.max_abs_error_rad < pd.roll.max_abs_error_rad && r.roll.rms_error_rad < pd.roll.rms_error_rad) {
+        ++wins;
+      } else {
+        fails.push_back(fmt::format("{} Csens {} (max {} vs PD {}, RMS {} vs PD {})", d, cs,
+                                    Short(r.roll.max_abs_error_rad), Short(pd.roll.max_abs_error_rad),
+                                    Short(r.roll.rms_error_rad), Short(pd.roll.rms_error_rad)));
+      }
+    }
+  }
+  std::string evidence = fmt::format("{} of 12 pairs better in both", wins);
+  if (!fails.empty()) evidence += fmt::format("; not: {}", fmt::join(fails, "; "));
+  return {"PDAFC beats PD in every case (lower max and lower RMS roll error, 4 disturbances x 3 Csens)",
+          fails.empty(), evidence};
+}
+
+// Csens 0.15 is the best of the three for the constant case (lowest RMS).
+ClaimCheck Csens015BestUnderConstant(const Results& res) {
+  std::string best;
+  double best_rms = 0.0;
+  std::vector<std::string> values;
+  for (const char* cs : kCsens) {
+    const double rms = res.At("constant", fmt::format("PDAFC {}", cs)).roll.rms_error_rad;
+    values.push_back(fmt::format("{} -> {}", cs, Short(rms)));
+    if (best.empty() || rms < best_rms) { best = cs; best_rms = rms; }
+  }
+  return {"Csens 0.15 is the best of the three for the constant disturbance (lowest RMS)", best == "0.15",
+          fmt::format("RMS by Csens: {}; best {}", fmt::join(values, ", "), best)};
+}
+
+// Csens 0.15 "can stable in 5 s" in the constant case: within the settling band for good by t = 5 s.
+ClaimCheck Csens015SettlesIn5s(const Results& res) {
+  const RunResult& r = res.At("constant", "PDAFC 0.15");
+  const std::optional<double>& ts = r.roll.settling_time_s;
+  const std::string evidence =
+      ts ? fmt::format("settling time {} s", Short(*ts))
+         : fmt::format("never settles: steady-state error {} rad", Short(r.roll.steady_state_error_rad.value_or(0.0)));
+  return {"PDAFC 0.15 settles within 5 s under the constant disturbance (|e| <= 0.01 rad from then on)",
+          ts.has_value() && *ts <= 5.0, evidence};
+}
+
+// Csens 0.18 gives the lowest RMS for a fluctuating disturbance (of PD and the three Csens).
+ClaimCheck Csens018LowestRms(const Results& res, const std::string& disturbance) {
+  std::string best;
+  double best_rms = 0.0;
+  for (const char* label : {"PD", "PDAFC 0.13", "PDAFC 0.15", "PDAFC 0.18"}) {
+    const double rms = res.At(disturbance, label).roll.rms_error_rad;
+    if (best.empty() || rms < best_rms) { best = label; best_rms = rms; }
+  }
+  return {fmt::format("PDAFC 0.18 gives the lowest RMS roll error under the {} disturbance", disturbance),
+          best == "PDAFC 0.18",
+          fmt::format("lowest: {} ({} rad); PDAFC 0.18: {} rad", best, Short(best_rms),
+                      Short(res.At(disturbance, "PDAFC 0.18").roll.rms_error_rad))};
 }
 
 }  // namespace
@@ -93,76 +164,10 @@ std::string PaperScenarioPath(const std::string& disturbance) {
 }
 
 std::vector<ClaimCheck> CheckClaims(const std::vector<PaperRun>& runs, const std::vector<PaperRunOutcome>& out) {
-  auto at = [&](const std::string& d, const std::string& label) -> const RunResult& {
-    const int i = Find(runs, d, label);
-    if (i < 0) throw std::logic_error("paper reproduction: no row " + d + " / " + label);
-    return out[i].result;
-  };
-  std::vector<ClaimCheck> claims;
-
-  // 1. PDAFC beats PD in every case: lower max and lower RMS than PD, all four cases, all three Csens.
-  {
-    ClaimCheck c{"PDAFC beats PD in every case (lower max and lower RMS roll error, 4 disturbances x 3 Csens)",
-                 true, ""};
-    std::vector<std::string> fails;
-    int wins = 0;
-    for (const char* d : kDisturbances) {
-      const RunResult& pd = at(d, "PD");
-      for (const char* cs : kCsens) {
-        const RunResult& r = at(d, fmt::format("PDAFC {}", cs));
-        if (r.roll.max_abs_error_rad < pd.roll.max_abs_error_rad && r.roll.rms_error_rad < pd.roll.rms_error_rad) {
-          ++wins;
-        } else {
-          fails.push_back(fmt::format("{} Csens {} (max {} vs PD {}, RMS {} vs PD {})", d, cs,
-                                      Short(r.roll.max_abs_error_rad), Short(pd.roll.max_abs_error_rad),
-                                      Short(r.roll.rms_error_rad), Short(pd.roll.rms_error_rad)));
-        }
-      }
-    }
-    c.holds = fails.empty();
-    c.evidence = fmt::format("{} of 12 pairs better in both", wins);
-    if (!fails.empty()) c.evidence += fmt::format("; not: {}", fmt::join(fails, "; "));
-    claims.push_back(c);
-  }
-
-  // 2. Csens 0.15 is the best of the three for the constant case (lowest RMS).
-  {
-    std::string best;
-    double best_rms = 0.0;
-    std::vector<std::string> values;
-    for (const char* cs : kCsens) {
-      const double rms = at("constant", fmt::format("PDAFC {}", cs)).roll.rms_error_rad;
-      values.push_back(fmt::format("{} -> {}", cs, Short(rms)));
-      if (best.empty() || rms < best_rms) { best = cs; best_rms = rms; }
-    }
-    claims.push_back({"Csens 0.15 is the best of the three for the constant disturbance (lowest RMS)",
-                      best == "0.15", fmt::format("RMS by Csens: {}; best {}", fmt::join(values, ", "), best)});
-  }
-
-  // 3. Csens 0.15 "can stable in 5 s" in the constant case: within the settling band for good by t = 5 s.
-  {
-    const RunResult& r = at("constant", "PDAFC 0.15");
-    const auto& ts = r.roll.settling_time_s;
-    claims.push_back({"PDAFC 0.15 settles within 5 s under the constant disturbance (|e| <= 0.01 rad from then on)",
-                      ts.has_value() && *ts <= 5.0,
-                      ts ? fmt::format("settling time {} s", Short(*ts))
-                         : fmt::format("never settles: steady-state error {} rad",
-                                       Short(r.roll.steady_state_error_rad.value_or(0.0)))});
-  }
-
-  // 4. Csens 0.18 gives the lowest RMS for each fluctuating disturbance (of PD and the three Csens).
-  for (const char* d : {"sine", "sawtooth", "square"}) {
-    std::string best;
-    double best_rms = 0.0;
-    for (const char* label : {"PD", "PDAFC 0.13", "PDAFC 0.15", "PDAFC 0.18"}) {
-      const double rms = at(d, label).roll.rms_error_rad;
-      if (best.empty() || rms < best_rms) { best = label; best_rms = rms; }
-    }
-    claims.push_back({fmt::format("PDAFC 0.18 gives the lowest RMS roll error under the {} disturbance", d),
-                      best == "PDAFC 0.18",
-                      fmt::format("lowest: {} ({} rad); PDAFC 0.18: {} rad", best, Short(best_rms),
-                                  Short(at(d, "PDAFC 0.18").roll.rms_error_rad))});
-  }
+  const Results results{runs, out};
+  std::vector<ClaimCheck> claims = {AfcBeatsPd(results), Csens015BestUnderConstant(results),
+                                    Csens015SettlesIn5s(results)};
+  for (const char* d : {"sine", "sawtooth", "square"}) claims.push_back(Csens018LowestRms(results, d));
   return claims;
 }
 
@@ -175,10 +180,11 @@ std::string PaperTableCsv(const std::vector<PaperRun>& runs, const std::vector<P
     const PaperRun& p = runs[i];
     const RunResult& r = out[i].result;
     text += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", p.disturbance, p.controller, p.afc_form,
-                        p.csens, p.afc_gain, RunStatusName(r.status), Num(r.roll.max_abs_error_rad),
-                        Num(r.roll.rms_error_rad), Num(r.roll.settling_time_s), Num(r.roll.settling_to_final_s),
-                        Num(r.roll.steady_state_error_rad), Num(r.yaw.max_abs_error_rad),
-                        Num(r.tau_est_rms_error_x_Nm), Num(p.paper_max_abs_error_rad), Num(p.paper_rms_error_rad));
+                        p.csens, p.afc_gain, RunStatusName(r.status), FormatShortest(r.roll.max_abs_error_rad),
+                        FormatShortest(r.roll.rms_error_rad), ShortestOrEmpty(r.roll.settling_time_s),
+                        ShortestOrEmpty(r.roll.settling_to_final_s), ShortestOrEmpty(r.roll.steady_state_error_rad),
+                        FormatShortest(r.yaw.max_abs_error_rad), ShortestOrEmpty(r.tau_est_rms_error_x_Nm),
+                        ShortestOrEmpty(p.paper_max_abs_error_rad), ShortestOrEmpty(p.paper_rms_error_rad));
   }
   return text;
 }
@@ -247,19 +253,12 @@ PaperSummary ReproducePaper(const PaperOptions& opt, const std::atomic<int>* sto
   for (const PaperRun& p : runs) scenarios.push_back(LoadScenario(PaperScenarioPath(p.disturbance), p.overrides));
 
   std::vector<PaperRunOutcome> outcomes(runs.size());
-  std::mutex progress_mutex;
-  int done = 0;
   const int n = static_cast<int>(runs.size());
+  Progress progress("paper", n, "runs", opt.progress);
   ParallelFor(n, opt.jobs, [&](int i) {
     PaperTraceSink sink(&outcomes[i].trace, StepCount(scenarios[i]), scenarios[i].physics.dt_s);
     outcomes[i].result = Simulate(scenarios[i], &sink, stop);
-    if (opt.progress) {
-      const std::lock_guard<std::mutex> lock(progress_mutex);
-      ++done;
-      std::fprintf(stderr, "\rpaper: %d/%d runs done (last: %s, %s)%s", done, n, runs[i].disturbance.c_str(),
-                   runs[i].label.c_str(), done == n ? "\n" : "          ");
-      std::fflush(stderr);
-    }
+    progress.Done(fmt::format("{}, {}", runs[i].disturbance, runs[i].label));
   });
 
   PaperSummary summary;
@@ -272,13 +271,8 @@ PaperSummary ReproducePaper(const PaperOptions& opt, const std::atomic<int>* sto
 
   summary.claims = CheckClaims(runs, outcomes);
   OutputDir out(opt.out_dir);
-  auto write = [&](const std::string& name, const std::string& text) {
-    std::ofstream f(out.Staged(name), std::ios::binary);
-    f << text;
-    if (!f.flush()) throw std::runtime_error("cannot write " + out.Staged(name));
-  };
-  write("paper_table.csv", PaperTableCsv(runs, outcomes));
-  write("paper_table.md", PaperTableMarkdown(runs, outcomes));
+  WriteTextFile(out.Staged("paper_table.csv"), PaperTableCsv(runs, outcomes));
+  WriteTextFile(out.Staged("paper_table.md"), PaperTableMarkdown(runs, outcomes));
   WritePaperFigures(runs, outcomes, fs::path(out.Staged("paper_table.md")).parent_path().string(), opt.figures);
   out.Commit();
   return summary;

@@ -26,6 +26,7 @@ namespace xquad {
 struct GridAxis {
   std::string key_path;
   std::vector<std::string> values;
+  std::vector<std::string> sources;  ///< FILE:LINE:COL of each value, for errors; empty: "sweep grid"
 };
 
 /// An optional figure of metrics against one grid key, one line per value of another.
@@ -39,12 +40,14 @@ struct SweepPlot {
 struct Sweep {
   std::string name;
   std::string base_path;            ///< base scenario, resolved
-  std::vector<Override> set;        ///< fixed overrides, in file order
+  std::vector<Override> set;        ///< fixed overrides, in file order; source: FILE:LINE:COL of the entry
   std::vector<GridAxis> grid;       ///< in file order; the first varies slowest
   SweepPlot plot;                   ///< plot.x empty: no figure
 };
 
-/// Reads and checks a sweep file; throws InputError (FILE:LINE:COL: key: what) on bad input.
+/// Reads and checks a sweep file; throws InputError (`error: FILE:LINE:COL: key.path: what`) on bad input:
+/// unknown, repeated or non-scalar keys, values of the wrong kind, and keys of `set` and `grid` that overlap
+/// (one equal to, or a dotted prefix of, another; `model` with `model.X` is allowed: `model` applies first).
 Sweep LoadSweep(const std::string& path);
 
 /// Values of {from, to, step}: from + i·step for i = 0, 1, ... while <= to (with a 1e-9·step allowance),
@@ -57,7 +60,7 @@ long long CaseCount(const Sweep& s);
 /// The grid values of case `index` (one per axis, in grid order).
 std::vector<std::string> CaseValues(const Sweep& s, long long index);
 
-/// The overrides of case `index`: the sweep's `set`, then its grid values.
+/// The overrides of case `index`: the sweep's `set`, then its grid values, each with its source.
 std::vector<Override> CaseOverrides(const Sweep& s, long long index);
 
 /// Header of results.csv: case, the grid keys, status, the metric columns.

@@ -1,0 +1,122 @@
+#include "scenario/yaml_tree.h"
+
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "scenario/input_error.h"
+
+namespace xquad {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+std::string ParseError(const std::string& text, const std::string& source) {
+  try {
+    YamlTree::Parse(text, source);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+std::string SetError(YamlTree* t, const std::string& key_path, const std::string& value) {
+  try {
+    t->Set(key_path, value);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(YamlTree, ParseErrorCarriesOneBasedFileLineCol) {
+  // Line 3 is indented under the scalar `b: 2`; its ':' is the 4th character of line 3.
+  EXPECT_THAT(ParseError("a: 1\nb: 2\n  c: 3\n", "bad.yaml"), StartsWith("error: bad.yaml:3:4: "));
+}
+
+TEST(YamlTree, ParseRejectsANonMapTopLevel) {
+  EXPECT_THAT(ParseError("- 1\n- 2\n", "list.yaml"), HasSubstr("expected a map of keys at the top level"));
+}
+
+TEST(YamlTree, SetCreatesNestedMaps) {
+  YamlTree t = YamlTree::Parse("", "empty.yaml");
+  t.Set("a.b.c", "3");
+  ASSERT_TRUE(t.root()["a"].IsMap());
+  ASSERT_TRUE(t.root()["a"]["b"].IsMap());
+  EXPECT_EQ(t.root()["a"]["b"]["c"].as<int>(), 3);
+}
+
+TEST(YamlTree, SetReplacesAnExistingValue) {
+  YamlTree t = YamlTree::Parse("a: {b: 1, keep: 7}\n", "f.yaml");
+  t.Set("a.b", "[2, 3]");
+  ASSERT_TRUE(t.root()["a"]["b"].IsSequence());
+  EXPECT_EQ(t.root()["a"]["b"][1].as<int>(), 3);
+  EXPECT_EQ(t.root()["a"]["keep"].as<int>(), 7);
+}
+
+TEST(YamlTree, SetUnderAScalarNamesTheOffendingPrefix) {
+  YamlTree t = YamlTree::Parse("a: {b: 5}\n", "f.yaml");
+  EXPECT_THAT(SetError(&t, "a.b.c.d", "1"), HasSubstr("a.b holds a value, not a map of keys"));
+  EXPECT_EQ(t.root()["a"]["b"].as<int>(), 5);
+}
+
+TEST(YamlTree, WhereOfAFileValueIsItsLineAndColumn) {
+  const YamlTree t = YamlTree::Parse("name: x\nmodel:\n  mass_kg: 1.0\n", "f.yaml");
+  // "  mass_kg: " is 11 characters, so the value starts at column 12 of line 3.
+  EXPECT_EQ(t.Where("model.mass_kg"), "f.yaml:3:12");
+}
+
+TEST(YamlTree, WhereOfASetValueIsSet) {
+  YamlTree t = YamlTree::Parse("model:\n  mass_kg: 1.0\n", "f.yaml");
+  t.Set("model.mass_kg", "2.0");
+  EXPECT_EQ(t.Where("model.mass_kg"), "--set");
+}
+
+TEST(YamlTree, WhereOfAValueSetWithACustomSourceIsThatSource) {
+  YamlTree t = YamlTree::Parse("name: x\n", "f.yaml");
+  t.Set("controller.roll.kp", "0.1", "sweep.yaml:4:7");
+  EXPECT_EQ(t.Where("controller.roll.kp"), "sweep.yaml:4:7");
+  // The maps the override created point at it too.
+  EXPECT_EQ(t.Where("controller"), "sweep.yaml:4:7");
+}
+
+TEST(YamlTree, WhereOfAListElementIsTheList) {
+  const YamlTree t = YamlTree::Parse("a:\n  b: [1, 2, 3]\n", "f.yaml");
+  // "  b: " is 5 characters: the list opens at column 6 of line 2.
+  EXPECT_EQ(t.Where("a.b[2]"), "f.yaml:2:6");
+}
+
+TEST(YamlTree, GraftKeepsTheGraftedFileAsSourceOfItsKeys) {
+  YamlTree main = YamlTree::Parse("name: x\n", "main.yaml");
+  main.Graft("model", YamlTree::Parse("mass_kg: 1.0\narm_m: 0.3\n", "model.yaml"));
+  // "arm_m: " is 7 characters: its value is at line 2, column 8 of model.yaml.
+  EXPECT_EQ(main.Where("model.arm_m"), "model.yaml:2:8");
+  EXPECT_EQ(main.FileOf("model.arm_m"), "model.yaml");
+  EXPECT_EQ(main.Where("name"), "main.yaml:1:7");
+}
+
+TEST(YamlTree, SetUnderAGraftedKeyWins) {
+  YamlTree main = YamlTree::Parse("name: x\n", "main.yaml");
+  main.Graft("model", YamlTree::Parse("mass_kg: 1.0\narm_m: 0.3\n", "model.yaml"));
+  main.Set("model.arm_m", "0.2");
+  EXPECT_EQ(main.root()["model"]["arm_m"].as<double>(), 0.2);
+  EXPECT_EQ(main.Where("model.arm_m"), "--set");
+  EXPECT_TRUE(main.FromOverride("model.arm_m"));
+  // The sibling still comes from the grafted file ("mass_kg: " is 9 characters).
+  EXPECT_EQ(main.Where("model.mass_kg"), "model.yaml:1:10");
+}
+
+TEST(YamlTree, FindNeverInsertsKeys) {
+  const YamlTree t = YamlTree::Parse("a: {b: 1}\n", "f.yaml");
+  EXPECT_FALSE(t.Find("a.c").IsDefined());
+  EXPECT_FALSE(t.Find("x.y.z").IsDefined());
+  EXPECT_FALSE(t.Find("a.b.c").IsDefined());  // under a scalar
+  EXPECT_EQ(t.root().size(), 1u);
+  EXPECT_EQ(t.root()["a"].size(), 1u);
+  EXPECT_EQ(YAML::Dump(t.root()), "a: {b: 1}");
+}
+
+}  // namespace
+}  // namespace xquad
