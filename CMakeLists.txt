@@ -26,40 +26,43 @@ set(XQUAD_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conv
 
 configure_file(src/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/xquad/version.h @ONLY)
 
-# Core library: model, plant, control, scenario, simulation, metrics, io. No CLI here.
+# Core library: model, plant, control, scenario, simulation, metrics, io, studies. No command line here.
 add_library(xquad_core
+  # the airframe and its allocation
   src/model/airframe.cpp
-  src/model/mixer.cpp
   src/model/attitude.cpp
+  src/model/mixer.cpp
+  # three plants behind one interface; only bullet_plant.cpp sees Bullet
   src/plant/rotor_wrench.cpp
   src/plant/bullet_plant.cpp
-  src/plant/make_plant.cpp
   src/plant/rigid_plant.cpp
   src/plant/paper_plant.cpp
-  src/validate/validate.cpp
+  src/plant/make_plant.cpp
+  # control: PD, AFC, the controller that combines them
   src/control/pd.cpp
-  src/control/controller.cpp
   src/control/afc.cpp
+  src/control/controller.cpp
+  src/disturbance/disturbance.cpp
+  # scenarios from YAML
+  src/scenario/yaml_tree.cpp
+  src/scenario/suggest.cpp
+  src/scenario/scenario.cpp
+  # the step loop and what is measured of it
+  src/sim/simulation.cpp
+  src/sim/parallel_for.cpp
+  src/metrics/metrics.cpp
+  # outputs
+  src/io/csv.cpp
+  src/io/summary.cpp
+  src/io/output_dir.cpp
+  src/io/text_file.cpp
+  src/io/progress.cpp
+  src/io/gnuplot.cpp
+  # studies built on runs
+  src/validate/validate.cpp
   src/paper/paper_reproduction.cpp
   src/paper/paper_figures.cpp
   src/sweep/sweep.cpp
-  src/sim/parallel_for.cpp
-  src/io/gnuplot.cpp
-  src/io/text_file.cpp
-  src/io/progress.cpp
-  src/scenario/suggest.cpp
-  src/cli/paper_command.cpp
-  src/cli/sweep_command.cpp
-  src/disturbance/disturbance.cpp
-  src/scenario/scenario.cpp
-  src/scenario/yaml_tree.cpp
-  src/sim/simulation.cpp
-  src/metrics/metrics.cpp
-  src/io/csv.cpp
-  src/io/output_dir.cpp
-  src/io/summary.cpp
-  src/cli/run_command.cpp
-  src/cli/validate_command.cpp
 )
 target_include_directories(xquad_core PUBLIC src ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(xquad_core PRIVATE XQUAD_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models"
@@ -69,9 +72,19 @@ target_link_libraries(xquad_core
   PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt
   PRIVATE bullet_float64 Threads::Threads)
 
+# The commands (argument structs in, exit codes out), then the thin executable that parses the command line.
+add_library(xquad_cli
+  src/cli/run_command.cpp
+  src/cli/validate_command.cpp
+  src/cli/paper_command.cpp
+  src/cli/sweep_command.cpp
+)
+target_compile_options(xquad_cli PRIVATE ${XQUAD_WARNINGS})
+target_link_libraries(xquad_cli PUBLIC xquad_core)
+
 add_executable(xquad src/cli/main.cpp)
 target_compile_options(xquad PRIVATE ${XQUAD_WARNINGS})
-target_link_libraries(xquad PRIVATE xquad_core CLI11::CLI11)
+target_link_libraries(xquad PRIVATE xquad_cli CLI11::CLI11)
 
 option(XQUAD_BUILD_TESTS "Build the GoogleTest suite" ON)
 if(XQUAD_BUILD_TESTS)

@@ -34,6 +34,7 @@ foreach(t ${XQUAD_TESTS})
   gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60)
 endforeach()
 target_link_libraries(step_loop_alloc_test PRIVATE bullet_float64)  # to hook Bullet's allocator
+target_link_libraries(paper_reproduction_test PRIVATE xquad_cli)     # compares with `xquad run`'s RunCommand
 
 # CLI smoke tests: the binary itself.
 add_test(NAME cli.help COMMAND xquad --help)

@@ -60,14 +60,14 @@ int main(int argc, char** argv) {
       "paper", "Regenerate the paper's section IV: paper_table.md/.csv and fig_*.png (16 runs + torque-form AFC)");
   paper_cmd->add_option("--out", paper.out_dir, "Result folder")->capture_default_str();
   paper_cmd->add_option("-j,--jobs", paper.jobs, "Runs at once (outputs are the same bytes whatever N)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 256));
 
   SweepCommandOptions sweep;
   CLI::App* sweep_cmd = app.add_subcommand("sweep", "Run every case of a sweep file: results.csv in case order");
   sweep_cmd->add_option("sweep", sweep.sweep_path, "Sweep YAML (base, set, grid)")->required()->check(CLI::ExistingFile);
   sweep_cmd->add_option("--out", sweep.out_dir, "Result folder (default: results/<sweep name>)");
   sweep_cmd->add_option("-j,--jobs", sweep.jobs, "Cases at once (outputs are the same bytes whatever N)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 256));
 
   try {
     app.parse(argc, argv);

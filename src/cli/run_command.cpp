@@ -39,7 +39,7 @@ int RunCommand(const RunOptions& opt, const std::atomic<int>* stop) {
     case RunStatus::kDiverged:
       std::fprintf(stderr, "error: %s\n", result.message.c_str());
       return kExitDiverged;
-    case RunStatus::kInterrupted: return 128 + (stop != nullptr ? stop->load() : SIGINT);
+    case RunStatus::kInterrupted: return StoppedExitCode(stop);
   }
   return kExitOk;
 }

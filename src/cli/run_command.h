@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
+#include "cli/exit_codes.h"
+
 namespace xquad {
 
-/// Exit codes of every command (SPEC §8).
-enum ExitCode : int { kExitOk = 0, kExitCheckFailed = 1, kExitBadInput = 2, kExitDiverged = 3 };
 
 struct RunOptions {
   std::string scenario_path;       ///< empty: the embedded default

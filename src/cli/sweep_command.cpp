@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "cli/run_command.h"
+#include "cli/exit_codes.h"
 #include "io/progress.h"
 #include "sweep/sweep.h"
 

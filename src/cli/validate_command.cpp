@@ -10,6 +10,7 @@
 #include "io/text_file.h"
 #include "scenario/scenario.h"
 #include "validate/validate.h"
+#include "cli/exit_codes.h"
 
 namespace xquad {
 
@@ -24,7 +25,7 @@ int ValidateCommand(const ValidateOptions& opt, const std::atomic<int>* stop) {
   const ValidationResult result = Validate(scenario, stop);
   if (result.status == RunStatus::kInterrupted) {
     std::fprintf(stderr, "%s\n", result.message.c_str());
-    return 128 + (stop != nullptr ? stop->load() : SIGINT);
+    return StoppedExitCode(stop);
   }
 
   const std::string report = ValidationReport(scenario, result);

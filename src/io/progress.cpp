@@ -48,9 +48,4 @@ void Progress::Done(const std::string& detail) {
   std::fflush(stderr);
 }
 
-int StoppedExitCode(const std::atomic<int>* stop) {
-  const int sig = stop != nullptr ? stop->load() : 0;
-  return 128 + (sig != 0 ? sig : SIGINT);
-}
-
 }  // namespace xquad

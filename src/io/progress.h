@@ -30,8 +30,4 @@ class Progress {
   std::chrono::steady_clock::time_point last_print_;
 };
 
-/// The exit code of a command stopped by a signal: 128 + the signal's number held in `stop` (SIGINT when
-/// none is recorded), so 130 for SIGINT and 143 for SIGTERM (SPEC §8).
-int StoppedExitCode(const std::atomic<int>* stop);
-
 }  // namespace xquad

@@ -6,13 +6,9 @@
 #include "xquad/version.h"
 
 namespace xquad {
-namespace {
-
 nlohmann::ordered_json OrNull(const std::optional<double>& v) {
   return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
 }
-
-}  // namespace
 
 nlohmann::ordered_json AxisMetricsJson(const AxisMetrics& m) {
   return {{"max_abs_error_rad", m.max_abs_error_rad},

@@ -1,6 +1,7 @@
 #pragma once
 // summary.json of one run (SPEC §8).
 
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -12,6 +13,9 @@ namespace xquad {
 
 /// The summary of a run: status, metrics per axis, the resolved scenario, steps, wall time, version.
 nlohmann::ordered_json SummaryJson(const Scenario& s, const RunResult& r);
+
+/// v as JSON; null when absent.
+nlohmann::ordered_json OrNull(const std::optional<double>& v);
 
 /// JSON of one axis's metrics (optional values become null).
 nlohmann::ordered_json AxisMetricsJson(const AxisMetrics& m);

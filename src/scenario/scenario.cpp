@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "scenario/input_error.h"
+#include "scenario/suggest.h"
 #include "scenario/yaml_tree.h"
 
 namespace xquad {
@@ -118,32 +119,6 @@ class Decoder {
     } catch (const YAML::Exception&) {
       Fail(path, fmt::format("expected an integer, got '{}'", n.Scalar()));
     }
-  }
-
-  static size_t EditDistance(const std::string& a, const std::string& b) {
-    std::vector<size_t> row(b.size() + 1);
-    for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (size_t i = 1; i <= a.size(); ++i) {
-      size_t diag = row[0];
-      row[0] = i;
-      for (size_t j = 1; j <= b.size(); ++j) {
-        const size_t up = row[j];
-        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-        diag = up;
-      }
-    }
-    return row[b.size()];
-  }
-
-  static std::string UnknownKeyMessage(const std::string& key, const std::vector<std::string>& known) {
-    std::string best;
-    size_t best_d = std::numeric_limits<size_t>::max();
-    for (const std::string& k : known) {
-      const size_t d = EditDistance(key, k);
-      if (d < best_d) { best_d = d; best = k; }
-    }
-    if (best_d <= std::max<size_t>(2, key.size() / 3)) return fmt::format("unknown key (did you mean '{}'?)", best);
-    return fmt::format("unknown key (known here: {})", fmt::join(known, ", "));
   }
 
   const YamlTree& tree_;

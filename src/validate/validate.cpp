@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "io/summary.h"
 #include "model/attitude.h"
 
 namespace xquad {
@@ -63,10 +64,6 @@ double MaxOf(const std::array<double, 3>& v) { return *std::max_element(v.begin(
 nlohmann::ordered_json DiffJson(const TrajectoryDiff& d) {
   return {{"roll_rad", d.angle_rad[0]}, {"pitch_rad", d.angle_rad[1]}, {"yaw_rad", d.angle_rad[2]},
           {"p_radps", d.rate_radps[0]}, {"q_radps", d.rate_radps[1]}, {"r_radps", d.rate_radps[2]}};
-}
-
-nlohmann::ordered_json OrNull(const std::optional<double>& v) {
-  return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
 }
 
 std::string DiffRow(const std::string& label, const TrajectoryDiff& d) {

@@ -1,0 +1,18 @@
+#pragma once
+// Exit codes of every command (SPEC §8).
+
+#include <atomic>
+#include <csignal>
+
+namespace xquad {
+
+enum ExitCode : int { kExitOk = 0, kExitCheckFailed = 1, kExitBadInput = 2, kExitDiverged = 3 };
+
+/// The exit code of a command stopped by a signal: 128 + the signal's number held in `stop` (SIGINT when
+/// none is recorded), so 130 for SIGINT and 143 for SIGTERM.
+inline int StoppedExitCode(const std::atomic<int>* stop) {
+  const int sig = stop != nullptr ? stop->load() : 0;
+  return 128 + (sig != 0 ? sig : SIGINT);
+}
+
+}  // namespace xquad
