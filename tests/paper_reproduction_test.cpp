@@ -12,45 +12,14 @@
 
 #include "cli/run_command.h"
 #include "io/text_file.h"
+#include "test_support.h"
 
 namespace xquad {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::vector<std::vector<std::string>> ParseCsv(const std::string& text) {
-  std::vector<std::vector<std::string>> rows;
-  std::stringstream ss(text);
-  std::string line;
-  while (std::getline(ss, line)) {
-    std::vector<std::string> f;
-    size_t start = 0;
-    for (size_t i = 0; i <= line.size(); ++i) {
-      if (i == line.size() || line[i] == ',') { f.push_back(line.substr(start, i - start)); start = i + 1; }
-    }
-    rows.push_back(f);
-  }
-  return rows;
-}
-
-// A folder of this test alone: ctest runs each test in its own process, several at once.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() / ("xquad_paper_test_" + std::string(info->name()) + "_" +
-                                         std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
+using test::ParseCsv;
+using test::TempDir;
 
 // The 20 runs of 15 s into `dir`, without drawing figures.
 PaperSummary Reproduce(const fs::path& dir, int jobs) {

@@ -14,38 +14,16 @@
 
 #include "io/text_file.h"
 #include "scenario/input_error.h"
+#include "test_support.h"
 
 namespace xquad {
 namespace {
 
 namespace fs = std::filesystem;
+using test::ParseCsv;
+using test::TempDir;
 const std::string kSource = XQUAD_SOURCE_DIR;
 const std::string kBase = kSource + "/scenarios/paper/constant.yaml";
-
-// A folder of this test alone: ctest runs each test in its own process, several at once.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() / ("xquad_sweep_test_" + std::string(info->name()) + "_" +
-                                         std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-
-  std::string Write(const std::string& name, const std::string& text) const {
-    const std::string p = (path_ / name).string();
-    WriteTextFile(p, text);
-    return p;
-  }
-  std::string operator/(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  fs::path path_;
-};
 
 // The message of the InputError that `f` throws, or "no error".
 std::string ErrorOf(const std::function<void()>& f) {
@@ -64,21 +42,6 @@ SweepOptions Quiet(const std::string& out_dir, int jobs) {
   o.progress = false;
   o.figures = false;
   return o;
-}
-
-std::vector<std::vector<std::string>> ParseCsv(const std::string& text) {
-  std::vector<std::vector<std::string>> rows;
-  std::stringstream ss(text);
-  std::string line;
-  while (std::getline(ss, line)) {
-    std::vector<std::string> f;
-    size_t start = 0;
-    for (size_t i = 0; i <= line.size(); ++i) {
-      if (i == line.size() || line[i] == ',') { f.push_back(line.substr(start, i - start)); start = i + 1; }
-    }
-    rows.push_back(f);
-  }
-  return rows;
 }
 
 TEST(Sweep, RangeRoundsTo12SignificantDigits) {
@@ -214,7 +177,7 @@ TEST(Sweep, BadFileErrorsNameFileLineColumnAndKey) {
       {base + "base: x.yaml\n", "2:1: base: the key is given twice"},
       {"grid: {duration_s: [1]}\n", "1:1: base: required: the base scenario file"},
       {"base: nofile.yaml\n",
-       fmt::format("1:7: base: no file '{}' (a relative path starts at the sweep file's folder)", dir / "nofile.yaml")},
+       fmt::format("1:7: base: no file '{}' (a relative path starts at the sweep file's folder)", (dir / "nofile.yaml").string())},
   };
   for (const auto& [text, expected] : cases) {
     const std::string path = dir.Write("bad.yaml", text);

@@ -1,8 +1,15 @@
 #pragma once
 // Small helpers shared by the tests: scenarios from the repository, a sink that keeps rows, test airframes.
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
 
 #include "plant/plant.h"
 #include "scenario/scenario.h"
@@ -38,5 +45,51 @@ inline PlantInput NoLoads() {
   in.w_radps.fill(0.0);
   return in;
 }
+
+/// The fields of each line of a CSV text (no quoting: xquad's CSV files have none).
+inline std::vector<std::vector<std::string>> ParseCsv(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::stringstream ss(text);
+  std::string line;
+  while (std::getline(ss, line)) {
+    std::vector<std::string> f;
+    size_t start = 0;
+    for (size_t i = 0; i <= line.size(); ++i) {
+      if (i == line.size() || line[i] == ',') {
+        f.push_back(line.substr(start, i - start));
+        start = i + 1;
+      }
+    }
+    rows.push_back(f);
+  }
+  return rows;
+}
+
+/// A folder of the running test alone, removed afterwards: ctest runs each test in its own process, several
+/// at once, so the name carries the test's name and the process id.
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = std::filesystem::temp_directory_path() /
+            ("xquad_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() { std::filesystem::remove_all(path_); }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+  const std::filesystem::path& path() const { return path_; }
+  /// Writes `text` to the file `name` in the folder; returns its path.
+  std::string Write(const std::string& name, const std::string& text) const {
+    const std::string p = (path_ / name).string();
+    std::ofstream(p, std::ios::binary) << text;
+    return p;
+  }
+
+ private:
+  std::filesystem::path path_;
+};
 
 }  // namespace xquad::test
