@@ -62,6 +62,7 @@ add_library(xquad_core
   src/validate/validate.cpp
   src/paper/paper_reproduction.cpp
   src/paper/paper_figures.cpp
+  src/sweep/sweep_file.cpp
   src/sweep/sweep.cpp
 )
 target_include_directories(xquad_core PUBLIC src ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -45,6 +45,12 @@ struct Sweep {
   SweepPlot plot;                   ///< plot.x empty: no figure
 };
 
+/// More cases than this is taken for a typo ({step: 1e-9}); far above any useful sweep.
+inline constexpr long long kMaxSweepCases = 1000000;
+
+/// The metric columns of results.csv, after the case, grid and status columns.
+std::vector<std::string> SweepMetricColumns();
+
 /// Reads and checks a sweep file; throws InputError (`error: FILE:LINE:COL: key.path: what`) on bad input:
 /// unknown, repeated or non-scalar keys, values of the wrong kind, and keys of `set` and `grid` that overlap
 /// (one equal to, or a dotted prefix of, another; `model` with `model.X` is allowed: `model` applies first).
