@@ -69,6 +69,17 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("-j,--jobs", sweep.jobs, "Cases at once (outputs are the same bytes whatever N)")
       ->check(CLI::Range(1, 256));
 
+  // CLI11 would say only "A subcommand is required" for `xquad bogus`.
+  const auto known = [&](const char* name) {
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      if (sub->get_name() == name) return true;
+    }
+    return false;
+  };
+  if (argc >= 2 && argv[1][0] != '-' && !known(argv[1])) {
+    std::fprintf(stderr, "error: unknown command '%s' (commands: run, validate, paper, sweep; see --help)\n", argv[1]);
+    return kExitBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
