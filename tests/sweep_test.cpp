@@ -157,6 +157,69 @@ TEST(Sweep, ResultsCsvIsTheSameBytesForOneAndThreeJobs) {
   EXPECT_EQ(ReadTextFile(dir / "j1/results.csv"), ReadTextFile(dir / "j3/results.csv"));
 }
 
+// The six-case sweep of the -j test, sharded three ways and merged: the same bytes as one unsharded run.
+const char* const kSmallSweep = "set: {duration_s: 0.3, controller.type: pd_afc}\n"
+                                "grid:\n"
+                                "  disturbance.waveform: [sine, sawtooth]\n"
+                                "  controller.afc.csens: {from: 0, to: 0.2, step: 0.1}\n";
+
+SweepOptions Shard(const std::string& out_dir, int k, int n) {
+  SweepOptions o = Quiet(out_dir, 1);
+  o.shard_index = k;
+  o.shard_count = n;
+  return o;
+}
+
+TEST(Sweep, ShardsMergeToTheUnshardedBytes) {
+  const TempDir dir;
+  const Sweep s = LoadSweep(dir.Write("s.yaml", "base: " + kBase + "\n" + kSmallSweep));
+  RunSweep(s, Quiet(dir / "full", 2), nullptr);
+  for (int k = 0; k < 3; ++k) RunSweep(s, Shard(dir / ("s" + std::to_string(k)), k, 3), nullptr);
+  // Shard 1 of 3 holds cases 1 and 4, in case order.
+  const auto shard1 = ParseCsv(ReadTextFile(dir / "s1/results.csv"));
+  ASSERT_EQ(shard1.size(), 3u);
+  EXPECT_EQ(shard1[1][0], "1");
+  EXPECT_EQ(shard1[2][0], "4");
+  MergeSweepResults({dir / "s2", dir / "s0", dir / "s1"}, dir / "merged");
+  EXPECT_EQ(ReadTextFile(dir / "merged/results.csv"), ReadTextFile(dir / "full/results.csv"));
+}
+
+TEST(Sweep, MergeNeedsEveryCaseExactlyOnce) {
+  const TempDir dir;
+  const Sweep s = LoadSweep(dir.Write("s.yaml", "base: " + kBase + "\n" + kSmallSweep));
+  RunSweep(s, Shard(dir / "s0", 0, 2), nullptr);
+  RunSweep(s, Shard(dir / "s1", 1, 2), nullptr);
+  auto merge_error = [&](const std::vector<std::string>& dirs) {
+    try {
+      MergeSweepResults(dirs, dir / "merged");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(merge_error({dir / "s0"}).find("case 1 of 6 is in none of the folders"), std::string::npos);
+  EXPECT_NE(merge_error({dir / "s0", dir / "s1", dir / "s0"}).find("case 0 is also in an earlier folder"),
+            std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir / "merged"));  // a failed merge writes nothing
+}
+
+TEST(Sweep, MergeRejectsShardsOfDifferentSweeps) {
+  const TempDir dir;
+  const Sweep a = LoadSweep(dir.Write("a.yaml", "base: " + kBase + "\n" + kSmallSweep));
+  // Same grid, one fixed value changed: a different sweep whose case numbers would fit.
+  std::string other = kSmallSweep;
+  other.replace(other.find("0.3"), 3, "0.4");
+  const Sweep b = LoadSweep(dir.Write("b.yaml", "base: " + kBase + "\n" + other));
+  RunSweep(a, Shard(dir / "a0", 0, 2), nullptr);
+  RunSweep(b, Shard(dir / "b1", 1, 2), nullptr);
+  EXPECT_THROW(MergeSweepResults({dir / "a0", dir / "b1"}, dir / "merged"), InputError);
+}
+
+TEST(Sweep, ShardTextIsKOverNWithKBelowN) {
+  EXPECT_EQ(ParseShard("2/5"), std::make_pair(2, 5));
+  for (const char* bad : {"5/5", "-1/2", "1/0", "1", "1/2x", "a/b"}) EXPECT_THROW(ParseShard(bad), InputError) << bad;
+}
+
 // Every mistake in a sweep file reads `error: FILE:LINE:COL: key.path: what`, at the offending node.
 TEST(Sweep, BadFileErrorsNameFileLineColumnAndKey) {
   const TempDir dir;

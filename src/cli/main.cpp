@@ -68,6 +68,15 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--out", sweep.out_dir, "Result folder (default: results/<sweep name>)");
   sweep_cmd->add_option("-j,--jobs", sweep.jobs, "Cases at once (outputs are the same bytes whatever N)")
       ->check(CLI::Range(1, 256));
+  sweep_cmd->add_option("--shard", sweep.shard, "Run only the cases with number mod N = K (K counts from 0)")
+      ->type_name("K/N");
+
+  MergeCommandOptions merge;
+  CLI::App* merge_cmd = app.add_subcommand("merge", "Merge the results of sweep shards into one results.csv");
+  merge_cmd->add_option("dirs", merge.shard_dirs, "Result folders of `xquad sweep --shard K/N`")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  merge_cmd->add_option("--out", merge.out_dir, "Folder of the merged results")->required();
 
   // CLI11 would say only "A subcommand is required" for `xquad bogus`.
   const auto known = [&](const char* name) {
@@ -77,7 +86,7 @@ int main(int argc, char** argv) {
     return false;
   };
   if (argc >= 2 && argv[1][0] != '-' && !known(argv[1])) {
-    std::fprintf(stderr, "error: unknown command '%s' (commands: run, validate, paper, sweep; see --help)\n", argv[1]);
+    std::fprintf(stderr, "error: unknown command '%s' (commands: run, validate, paper, sweep, merge; see --help)\n", argv[1]);
     return kExitBadInput;
   }
   try {
@@ -95,6 +104,7 @@ int main(int argc, char** argv) {
     if (paper_cmd->parsed()) return PaperCommand(paper, &g_stop_signal);
     if (sweep_cmd->parsed()) return SweepCommand(sweep, &g_stop_signal);
     if (validate_cmd->parsed()) return ValidateCommand(validate, &g_stop_signal);
+    if (merge_cmd->parsed()) return MergeCommand(merge);
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;

@@ -1,6 +1,7 @@
 #include "cli/sweep_command.h"
 
 #include <cstdio>
+#include <tuple>
 
 #include "cli/run_command.h"
 #include "cli/exit_codes.h"
@@ -14,6 +15,7 @@ int SweepCommand(const SweepCommandOptions& opt, const std::atomic<int>* stop) {
   SweepOptions o;
   o.out_dir = opt.out_dir;
   o.jobs = opt.jobs;
+  if (!opt.shard.empty()) std::tie(o.shard_index, o.shard_count) = ParseShard(opt.shard);
   const SweepSummary s = RunSweep(sweep, o, stop);
   if (s.interrupted) {
     std::fprintf(stderr, "sweep: interrupted; %s left as it was\n", s.out_dir.c_str());
@@ -21,6 +23,12 @@ int SweepCommand(const SweepCommandOptions& opt, const std::atomic<int>* stop) {
   }
   std::fprintf(stderr, "sweep %s: %lld cases (%lld diverged) -> %s/results.csv\n", sweep.name.c_str(), s.cases,
                s.diverged, s.out_dir.c_str());
+  return kExitOk;
+}
+
+int MergeCommand(const MergeCommandOptions& opt) {
+  MergeSweepResults(opt.shard_dirs, opt.out_dir);
+  std::fprintf(stderr, "merge: %zu folders -> %s/results.csv\n", opt.shard_dirs.size(), opt.out_dir.c_str());
   return kExitOk;
 }
 

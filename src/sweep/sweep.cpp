@@ -2,12 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
+#include <sstream>
 #include <utility>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include "io/csv.h"
@@ -43,6 +47,30 @@ std::vector<std::string> SweepMetricColumns() {
 }
 
 namespace {
+
+// FNV-1a 64 of every case's fully resolved scenario: two shards merge only if they ran the same cases.
+std::string SweepFingerprint(const std::vector<Scenario>& scenarios) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (const Scenario& s : scenarios) {
+    for (const char c : ScenarioToJson(s).dump() + "\n") {
+      h ^= static_cast<unsigned char>(c);
+      h *= 1099511628211ULL;
+    }
+  }
+  return fmt::format("{:016x}", h);
+}
+
+// sweep.json: which sweep, which shard, which cases.
+std::string ShardRecord(const std::string& name, const std::string& fingerprint, long long case_count, int k,
+                        int n, const std::vector<long long>& cases) {
+  nlohmann::ordered_json j;
+  j["sweep"] = name;
+  j["fingerprint"] = fingerprint;
+  j["case_count"] = case_count;
+  j["shard"] = fmt::format("{}/{}", k, n);
+  j["cases"] = cases;
+  return j.dump(2) + "\n";
+}
 
 std::string CsvField(const std::string& v) {
   if (v.find_first_of(",\"\n") == std::string::npos) return v;
@@ -184,15 +212,20 @@ SweepSummary RunSweep(const Sweep& sweep, const SweepOptions& opt, const std::at
     }
   }
 
-  std::vector<RunResult> results(static_cast<size_t>(n));
-  Progress progress(fmt::format("sweep {}", sweep.name), n, "cases", opt.progress);
-  ParallelFor(static_cast<int>(n), opt.jobs, [&](int i) {
-    results[i] = Simulate(scenarios[i], nullptr, stop);
+  // This shard's cases, in case order.
+  std::vector<long long> cases;
+  for (long long i = opt.shard_index; i < n; i += opt.shard_count) cases.push_back(i);
+  const long long m = static_cast<long long>(cases.size());
+
+  std::vector<RunResult> results(static_cast<size_t>(m));
+  Progress progress(fmt::format("sweep {}", sweep.name), m, "cases", opt.progress);
+  ParallelFor(static_cast<int>(m), opt.jobs, [&](int j) {
+    results[j] = Simulate(scenarios[static_cast<size_t>(cases[j])], nullptr, stop);
     progress.Done();
   });
 
   SweepSummary summary;
-  summary.cases = n;
+  summary.cases = m;
   summary.out_dir = opt.out_dir.empty() ? (fs::path("results") / sweep.name).string() : opt.out_dir;
   for (const RunResult& r : results) {
     if (r.status == RunStatus::kDiverged) ++summary.diverged;
@@ -202,17 +235,87 @@ SweepSummary RunSweep(const Sweep& sweep, const SweepOptions& opt, const std::at
 
   std::vector<std::string> rows;
   rows.reserve(results.size());
-  for (long long i = 0; i < n; ++i) rows.push_back(ResultsRow(sweep, i, results[static_cast<size_t>(i)]));
+  for (long long j = 0; j < m; ++j) rows.push_back(ResultsRow(sweep, cases[j], results[static_cast<size_t>(j)]));
   std::string csv = fmt::format("{}\n", fmt::join(ResultsColumns(sweep), ","));
   for (const std::string& r : rows) csv += r + "\n";
 
   OutputDir out(summary.out_dir);
   WriteTextFile(out.Staged("results.csv"), csv);
-  if (!sweep.plot.x.empty()) {
+  WriteTextFile(out.Staged("sweep.json"), ShardRecord(sweep.name, SweepFingerprint(scenarios), n, opt.shard_index,
+                                                      opt.shard_count, cases));
+  if (!sweep.plot.x.empty() && opt.shard_count == 1) {
     WritePlot(sweep, rows, fs::path(out.Staged("results.csv")).parent_path().string(), opt.figures);
   }
   out.Commit();
   return summary;
+}
+
+std::pair<int, int> ParseShard(const std::string& text) {
+  int k = -1, n = 0;
+  char slash = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &k, &slash, &n, &extra) != 3 || slash != '/' || n < 1 || k < 0 ||
+      k >= n) {
+    throw InputError(fmt::format("error: --shard: '{}': expected K/N with 0 <= K < N (K counts from 0)", text));
+  }
+  return {k, n};
+}
+
+void MergeSweepResults(const std::vector<std::string>& shard_dirs, const std::string& out_dir) {
+  using Json = nlohmann::json;
+  Json first;
+  std::string header;
+  std::map<long long, std::string> rows;  // case -> its results.csv line
+  for (const std::string& dir : shard_dirs) {
+    const std::string record_path = (fs::path(dir) / "sweep.json").string();
+    const std::string csv_path = (fs::path(dir) / "results.csv").string();
+    if (!fs::is_regular_file(record_path) || !fs::is_regular_file(csv_path)) {
+      throw InputError(fmt::format("error: {}: not a sweep result folder (needs sweep.json and results.csv)", dir));
+    }
+    Json record;
+    try {
+      record = Json::parse(ReadTextFile(record_path));
+      (void)record.at("fingerprint").get<std::string>();
+      (void)record.at("case_count").get<long long>();
+    } catch (const Json::exception& e) {
+      throw InputError(fmt::format("error: {}: not a sweep record: {}", record_path, e.what()));
+    }
+    if (first.is_null()) first = record;
+    if (record["fingerprint"] != first["fingerprint"] || record["case_count"] != first["case_count"]) {
+      throw InputError(fmt::format("error: {}: shard {} of sweep '{}' ({}) is not from the same sweep as {} ({})",
+                                   dir, record.value("shard", "?"), record.value("sweep", "?"),
+                                   record["fingerprint"].get<std::string>(), shard_dirs.front(),
+                                   first["fingerprint"].get<std::string>()));
+    }
+    std::istringstream lines(ReadTextFile(csv_path));
+    std::string line;
+    std::getline(lines, line);
+    if (header.empty()) header = line;
+    if (line != header) throw InputError(fmt::format("error: {}: its columns differ from {}'s", csv_path, shard_dirs.front()));
+    while (std::getline(lines, line)) {
+      const long long c = std::atoll(line.substr(0, line.find(',')).c_str());
+      if (!rows.emplace(c, line).second) {
+        throw InputError(fmt::format("error: {}: case {} is also in an earlier folder", csv_path, c));
+      }
+    }
+  }
+  const long long n = first["case_count"].get<long long>();
+  for (long long c = 0; c < n; ++c) {
+    if (rows.find(c) == rows.end()) {
+      throw InputError(fmt::format("error: merge: case {} of {} is in none of the folders (is a shard missing?)", c, n));
+    }
+  }
+  if (static_cast<long long>(rows.size()) != n) throw InputError("error: merge: case numbers beyond the sweep's cases");
+
+  std::string csv = header + "\n";
+  std::vector<long long> cases;
+  for (const auto& [c, line] : rows) {
+    csv += line + "\n";
+    cases.push_back(c);
+  }
+  OutputDir out(out_dir);
+  WriteTextFile(out.Staged("results.csv"), csv);
+  WriteTextFile(out.Staged("sweep.json"), ShardRecord(first.value("sweep", ""), first["fingerprint"], n, 0, 1, cases));
+  out.Commit();
 }
 
 }  // namespace xquad

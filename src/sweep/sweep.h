@@ -1,7 +1,7 @@
 #pragma once
 // Sweeps (SPEC §8): a base scenario, fixed `set` overrides and a `grid` of keys; cases are the grid's product,
 // the first key varying slowest, numbered from 0. Serial here, or on a few threads; the output is the same
-// bytes either way. (Sharding and merge are a separate issue.)
+// bytes either way; --shard K/N takes the cases with number mod N = K, and merge joins the shards.
 //
 // File format:
 //   name: csens                        # optional; default: the file's stem
@@ -14,6 +14,7 @@
 //          y: [roll_rms_error_rad, roll_max_abs_error_rad]}  # optional: sweep_plot.{csv,gp,png}
 
 #include <atomic>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -80,6 +81,8 @@ struct SweepOptions {
   int jobs = 1;
   bool progress = true;
   bool figures = true;
+  int shard_index = 0;  ///< K of --shard K/N: this run takes the cases with number mod N = K
+  int shard_count = 1;  ///< N of --shard K/N; 1 = every case
 };
 
 /// Outcome of RunSweep.
@@ -90,8 +93,17 @@ struct SweepSummary {
   std::string out_dir;
 };
 
-/// Loads every case (bad input: InputError before anything runs), runs them, writes results.csv (and the
-/// plot when the file asks for one). A diverged case is a result, not a failure.
+/// Loads every case (bad input: InputError before anything runs), runs this shard's cases, writes
+/// results.csv (this shard's rows, in case order), sweep.json (what merge checks) and, unsharded, the plot
+/// when the file asks for one. A diverged case is a result, not a failure.
 SweepSummary RunSweep(const Sweep& sweep, const SweepOptions& opt, const std::atomic<int>* stop);
+
+/// Parses "K/N" (0 <= K < N); throws InputError naming --shard.
+std::pair<int, int> ParseShard(const std::string& text);
+
+/// Merges the results of shards of one sweep into `out_dir`: results.csv byte-identical to an unsharded
+/// run. Throws InputError when the folders are not shards of the same sweep or do not cover every case
+/// exactly once.
+void MergeSweepResults(const std::vector<std::string>& shard_dirs, const std::string& out_dir);
 
 }  // namespace xquad
