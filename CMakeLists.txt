@@ -15,6 +15,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
+find_package(benchmark REQUIRED)
 
 # Debian's BulletConfig-float64.cmake is broken; pkg-config carries BT_USE_DOUBLE_PRECISION
 # together with the -float64 libraries, so the two can never be mixed.
@@ -38,6 +39,7 @@ add_library(xquad_core
   src/plant/rigid_plant.cpp
   src/plant/paper_plant.cpp
   src/plant/make_plant.cpp
+  src/plant/bullet_bare.cpp  # the least a Bullet step costs, for `xquad bench`
   # control: PD, AFC, the controller that combines them
   src/control/pd.cpp
   src/control/afc.cpp
@@ -83,9 +85,17 @@ add_library(xquad_cli
 target_compile_options(xquad_cli PRIVATE ${XQUAD_WARNINGS})
 target_link_libraries(xquad_cli PUBLIC xquad_core)
 
+# `xquad bench`: Google Benchmark measures the step loop on each plant and a bare Bullet step.
+add_library(xquad_bench bench/bench.cpp)
+target_include_directories(xquad_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(xquad_bench PRIVATE XQUAD_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios"
+                                               XQUAD_BUILD_TYPE="$<CONFIG>")
+target_compile_options(xquad_bench PRIVATE ${XQUAD_WARNINGS})
+target_link_libraries(xquad_bench PUBLIC xquad_core PRIVATE benchmark::benchmark)
+
 add_executable(xquad src/cli/main.cpp)
 target_compile_options(xquad PRIVATE ${XQUAD_WARNINGS})
-target_link_libraries(xquad PRIVATE xquad_cli CLI11::CLI11)
+target_link_libraries(xquad PRIVATE xquad_cli xquad_bench CLI11::CLI11)
 
 option(XQUAD_BUILD_TESTS "Build the GoogleTest suite" ON)
 if(XQUAD_BUILD_TESTS)

@@ -7,6 +7,8 @@
 #include <random>
 #include <sstream>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 namespace xquad {
@@ -33,7 +35,7 @@ TEST(Csv, HeaderCarriesTheContractColumns) {
 }
 
 TEST(Csv, WritesOneLinePerRowWithEveryColumn) {
-  const std::string path = (std::filesystem::temp_directory_path() / "xquad_csv_test.csv").string();
+  const std::string path = (std::filesystem::temp_directory_path() / ("xquad_csv_test_" + std::to_string(::getpid()) + ".csv")).string();
   {
     CsvWriter w(path);
     LogRow row;

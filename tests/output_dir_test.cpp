@@ -9,19 +9,12 @@
 #include <gtest/gtest.h>
 
 #include "scenario/input_error.h"
+#include "test_support.h"
 
 namespace xquad {
 namespace {
 
 namespace fs = std::filesystem;
-
-// A fresh folder per test process: ctest runs tests of this file in parallel processes.
-fs::path Scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("xquad_output_dir_test_" + std::to_string(::getpid())) / name;
-  fs::remove_all(p);
-  fs::create_directories(p.parent_path());
-  return p;
-}
 
 void Write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 std::string Read(const fs::path& path) {
@@ -31,7 +24,8 @@ std::string Read(const fs::path& path) {
 }
 
 TEST(OutputDir, CommitCreatesTheFolderAndMovesTheFilesIn) {
-  const fs::path dir = Scratch("a") / "results";
+  const test::TempDir tmp;
+  const fs::path dir = tmp / "results";
   {
     OutputDir out(dir.string());
     Write(out.Staged("summary.json"), "new");
@@ -43,7 +37,8 @@ TEST(OutputDir, CommitCreatesTheFolderAndMovesTheFilesIn) {
 }
 
 TEST(OutputDir, WithoutCommitNothingIsLeftBehind) {
-  const fs::path dir = Scratch("b") / "results";
+  const test::TempDir tmp;
+  const fs::path dir = tmp / "results";
   {
     OutputDir out(dir.string());
     Write(out.Staged("summary.json"), "half-written");
@@ -53,7 +48,8 @@ TEST(OutputDir, WithoutCommitNothingIsLeftBehind) {
 }
 
 TEST(OutputDir, CommitReplacesItsFilesAndKeepsOthers) {
-  const fs::path dir = Scratch("c");
+  const test::TempDir tmp;
+  const fs::path dir = tmp / "out";
   fs::create_directories(dir / "validation");
   Write((dir / "summary.json").string(), "old");
   Write((dir / "validation" / "report.md").string(), "kept");
@@ -67,7 +63,8 @@ TEST(OutputDir, CommitReplacesItsFilesAndKeepsOthers) {
 }
 
 TEST(OutputDir, AFileWhereTheFolderShouldBeIsAnInputError) {
-  const fs::path dir = Scratch("d");
+  const test::TempDir tmp;
+  const fs::path dir = tmp / "out";
   Write(dir.string(), "a file");
   EXPECT_THROW(OutputDir(dir.string()), InputError);
 }

@@ -55,14 +55,18 @@ TEST(PaperReproduction, CsvNumbersEqualXquadRun) {
     return static_cast<size_t>(it - header.begin());
   };
   for (size_t i = 0; i < runs.size(); ++i) {
+    const auto& row = table[i + 1];
+    // The `xquad run` settings come from the row's own label columns, so a mislabelled row fails.
     RunOptions opt;
-    opt.scenario_path = PaperScenarioPath(runs[i].disturbance);
+    opt.scenario_path = PaperScenarioPath(row[col("disturbance")]);
     opt.out_dir = (dir / "run").string();
     opt.quiet = true;
-    for (const Override& o : runs[i].overrides) opt.sets.push_back(o.key_path + "=" + o.yaml_value);
+    opt.sets.push_back("controller.type=" + row[col("controller")]);
+    if (!row[col("afc_form")].empty()) opt.sets.push_back("controller.afc.form=" + row[col("afc_form")]);
+    if (!row[col("csens")].empty()) opt.sets.push_back("controller.afc.csens=" + row[col("csens")]);
+    if (!row[col("afc_gain")].empty()) opt.sets.push_back("controller.afc.gain=" + row[col("afc_gain")]);
     ASSERT_EQ(RunCommand(opt, nullptr), kExitOk);
     const auto j = nlohmann::json::parse(ReadTextFile((dir / "run/summary.json").string()));
-    const auto& row = table[i + 1];
     auto expect_equal = [&](const std::string& column, const nlohmann::json& v) {
       const std::string& cell = row[col(column)];
       if (v.is_null()) {

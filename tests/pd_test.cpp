@@ -45,5 +45,14 @@ TEST(Pd, AltitudeHoldDividesByTheTilt) {
   EXPECT_NEAR(CollectiveThrustN(g, 1.05, 9.81, true, m, Reference{}), want, 1e-13);
 }
 
+TEST(Pd, TiltCompensationStopsAtSixtyDegrees) {
+  const PdGains g;
+  Measurement m;
+  m.attitude = {1.4, 0.0, 0.0};  // 80°: 1/cos would be 5.8
+  EXPECT_DOUBLE_EQ(CollectiveThrustN(g, 1.05, 9.81, true, m, Reference{}), 2.0 * 1.05 * 9.81);
+  m.attitude = {3.0, 0.0, 0.0};  // upside down: still positive, still bounded
+  EXPECT_DOUBLE_EQ(CollectiveThrustN(g, 1.05, 9.81, true, m, Reference{}), 2.0 * 1.05 * 9.81);
+}
+
 }  // namespace
 }  // namespace xquad

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "scenario/input_error.h"
+#include "test_support.h"
 
 namespace xquad {
 namespace {
@@ -15,15 +16,6 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
 const std::string kSource = XQUAD_SOURCE_DIR;
-
-// A scenario file in a fresh temporary folder.
-std::string WriteScenario(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "xquad_scenario_test";
-  fs::create_directories(dir);
-  const fs::path p = dir / name;
-  std::ofstream(p) << text;
-  return p.string();
-}
 
 std::string ErrorOf(const std::string& path, const std::vector<Override>& sets = {}) {
   try {
@@ -86,7 +78,8 @@ TEST(Scenario, SetOfAModelKeyOverridesTheModelFile) {
 }
 
 TEST(Scenario, InlineModelIsAccepted) {
-  const std::string p = WriteScenario("inline.yaml", "name: inline\nmodel:\n  mass_kg: 1.5\n  arm_m: 0.3\n");
+  const test::TempDir dir;
+  const std::string p = dir.Write("inline.yaml", "name: inline\nmodel:\n  mass_kg: 1.5\n  arm_m: 0.3\n");
   const Scenario s = LoadScenario(p, {});
   EXPECT_EQ(s.model.mass_kg, 1.5);
   EXPECT_EQ(s.model.arm_m, 0.3);
@@ -94,14 +87,16 @@ TEST(Scenario, InlineModelIsAccepted) {
 }
 
 TEST(Scenario, UnknownKeyNamesFileLineColumnAndSuggests) {
-  const std::string p = WriteScenario("typo.yaml", "name: typo\ncontroller:\n  roll: {kp: 0.1, kdd: 0.2}\n");
+  const test::TempDir dir;
+  const std::string p = dir.Write("typo.yaml", "name: typo\ncontroller:\n  roll: {kp: 0.1, kdd: 0.2}\n");
   const std::string err = ErrorOf(p);
   EXPECT_THAT(err, HasSubstr(p + ":3:"));
   EXPECT_THAT(err, HasSubstr("controller.roll.kdd: unknown key (did you mean 'kd'?)"));
 }
 
 TEST(Scenario, WrongTypeNamesTheKeyAndWhatIsExpected) {
-  const std::string p = WriteScenario("type.yaml", "name: t\nphysics:\n  dt_s: fast\n");
+  const test::TempDir dir;
+  const std::string p = dir.Write("type.yaml", "name: t\nphysics:\n  dt_s: fast\n");
   const std::string err = ErrorOf(p);
   EXPECT_THAT(err, HasSubstr(p + ":3:9: physics.dt_s: expected a number, got 'fast'"));
 }
@@ -116,23 +111,27 @@ TEST(Scenario, ImpossibleValueIsAnError) {
 }
 
 TEST(Scenario, ErrorsInTheModelFileNameTheModelFile) {
-  const std::string model = WriteScenario("bad_model.yaml", "mass_kg: 1.0\narm_m: -0.2\n");
-  const std::string p = WriteScenario("uses_bad_model.yaml", "name: m\nmodel: bad_model.yaml\n");
+  const test::TempDir dir;
+  const std::string model = dir.Write("bad_model.yaml", "mass_kg: 1.0\narm_m: -0.2\n");
+  const std::string p = dir.Write("uses_bad_model.yaml", "name: m\nmodel: bad_model.yaml\n");
   EXPECT_THAT(ErrorOf(p), HasSubstr(model + ":2:8: model.arm_m: must be > 0"));
 }
 
 TEST(Scenario, MissingModelFileIsAnError) {
-  const std::string p = WriteScenario("no_model.yaml", "name: m\nmodel: nowhere.yaml\n");
+  const test::TempDir dir;
+  const std::string p = dir.Write("no_model.yaml", "name: m\nmodel: nowhere.yaml\n");
   EXPECT_THAT(ErrorOf(p), HasSubstr(p + ":2:8: model: no model file 'nowhere.yaml'"));
 }
 
 TEST(Scenario, DuplicateKeyIsAnError) {
-  const std::string p = WriteScenario("dup.yaml", "name: dup\nduration_s: 1\nduration_s: 2\n");
+  const test::TempDir dir;
+  const std::string p = dir.Write("dup.yaml", "name: dup\nduration_s: 1\nduration_s: 2\n");
   EXPECT_THAT(ErrorOf(p), HasSubstr(p + ":3:1: duration_s: the key is given twice"));
 }
 
 TEST(Scenario, NonScalarKeyIsAnError) {
-  const std::string p = WriteScenario("listkey.yaml", "name: k\n[a, b]: 1\n");
+  const test::TempDir dir;
+  const std::string p = dir.Write("listkey.yaml", "name: k\n[a, b]: 1\n");
   EXPECT_THAT(ErrorOf(p), HasSubstr(": a key must be a plain name"));
 }
 
@@ -157,9 +156,10 @@ TEST(Scenario, SetIntoAValueIsAnError) {
 }
 
 TEST(Scenario, ResolvedJsonLoadsBackToTheSameScenario) {
+  const test::TempDir dir;
   const Scenario s = LoadScenario(kSource + "/scenarios/paper/square.yaml", {{"controller.roll.kp", "0.11"}});
   const nlohmann::ordered_json j = ScenarioToJson(s);
-  const std::string p = WriteScenario("resolved.yaml", j.dump());  // JSON is YAML
+  const std::string p = dir.Write("resolved.yaml", j.dump());  // JSON is YAML
   EXPECT_EQ(ScenarioToJson(LoadScenario(p, {})).dump(), j.dump());
 }
 

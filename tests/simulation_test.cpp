@@ -162,6 +162,13 @@ TEST(Simulation, RatesBeyondAQuarterTurnPerStepAreDivergence) {
   EXPECT_EQ(r.steps, 0);
 }
 
+TEST(Simulation, SaturationIsCountedOverTheStepsTaken) {
+  // w_max below the hover speed: every step's command is clamped, and there are exactly `steps` of them.
+  const RunResult r = Simulate(PaperScenario("sine", {{"model.w_max_radps", "900"}, {"duration_s", "0.1"}}), nullptr);
+  EXPECT_EQ(r.steps, 100);
+  EXPECT_EQ(r.saturated_steps, 100);
+}
+
 TEST(Simulation, StopRequestEndsAtAStepBoundary) {
   std::atomic<int> stop{SIGINT};
   RecordingSink sink;

@@ -8,6 +8,8 @@
 #include <new>
 
 #include <LinearMath/btAlignedAllocator.h>
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "io/csv.h"
@@ -38,12 +40,13 @@ namespace {
 long long AllocationsOfARun(const std::string& scenario, double duration_s, bool log) {
   const Scenario s = LoadScenario(std::string(XQUAD_SOURCE_DIR) + "/scenarios/paper/" + scenario + ".yaml",
                                   {{"duration_s", std::to_string(duration_s)}});
-  const std::string path = (std::filesystem::temp_directory_path() / "xquad_alloc_test.csv").string();
+  const std::string path = (std::filesystem::temp_directory_path() / ("xquad_alloc_test_" + std::to_string(::getpid()) + ".csv")).string();
   CsvWriter csv(path);
   const long long before = g_allocations.load();
   Simulate(s, log ? &csv : nullptr);
   const long long count = g_allocations.load() - before;
   csv.Close();
+  std::filesystem::remove(path);
   return count;
 }
 

@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "bench/bench.h"
 #include "cli/paper_command.h"
 #include "cli/run_command.h"
 #include "cli/sweep_command.h"
@@ -32,6 +33,9 @@ void AddSetOption(CLI::App* cmd, std::vector<std::string>* sets) {
 
 int main(int argc, char** argv) {
   using namespace xquad;
+  // First: a signal from here on stops the work at a step boundary instead of killing the process.
+  std::signal(SIGINT, OnStopSignal);
+  std::signal(SIGTERM, OnStopSignal);
   CLI::App app{"xquad: a quadcopter attitude-control testbed on the Bullet physics engine\n"
                "(Tamami et al. 2014, PD and PD + Active Force Control for an x-configuration quadcopter)"};
   app.set_version_flag("--version", kVersion);
@@ -78,6 +82,16 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingDirectory);
   merge_cmd->add_option("--out", merge.out_dir, "Folder of the merged results")->required();
 
+  BenchOptions bench;
+  CLI::App* bench_cmd = app.add_subcommand(
+      "bench", "Physics steps per second of the step loop on each plant and of a bare Bullet step (paper sine case)");
+  bench_cmd->add_flag("--json", bench.json, "A JSON object on stdout instead of a table");
+  bench_cmd->add_option("--min-time-s", bench.min_time_s, "Least measuring time of each repetition [s]")
+      ->capture_default_str();
+  bench_cmd->add_option("--repetitions", bench.repetitions, "Repetitions of each benchmark; their median is reported")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
+
   // CLI11 would say only "A subcommand is required" for `xquad bogus`.
   const auto known = [&](const char* name) {
     for (const CLI::App* sub : app.get_subcommands({})) {
@@ -86,25 +100,27 @@ int main(int argc, char** argv) {
     return false;
   };
   if (argc >= 2 && argv[1][0] != '-' && !known(argv[1])) {
-    std::fprintf(stderr, "error: unknown command '%s' (commands: run, validate, paper, sweep, merge; see --help)\n", argv[1]);
+    std::fprintf(stderr, "error: unknown command '%s' (commands: run, validate, paper, sweep, merge, bench; see --help)\n",
+                 argv[1]);
     return kExitBadInput;
   }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
-    std::fprintf(stderr, "error: %s\nRun with --help for more information.\n", e.what());
+    const std::string command = argc >= 2 && known(argv[1]) ? std::string("xquad ") + argv[1] : "xquad";
+    std::fprintf(stderr, "error: %s: %s\nRun %s --help for more information.\n", command.c_str(), e.what(),
+                 command.c_str());
     return kExitBadInput;
   }
 
-  std::signal(SIGINT, OnStopSignal);
-  std::signal(SIGTERM, OnStopSignal);
   try {
     if (run_cmd->parsed()) return RunCommand(run, &g_stop_signal);
     if (paper_cmd->parsed()) return PaperCommand(paper, &g_stop_signal);
     if (sweep_cmd->parsed()) return SweepCommand(sweep, &g_stop_signal);
     if (validate_cmd->parsed()) return ValidateCommand(validate, &g_stop_signal);
     if (merge_cmd->parsed()) return MergeCommand(merge);
+    if (bench_cmd->parsed()) return RunBench(bench, &g_stop_signal);
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;

@@ -4,24 +4,31 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "cli/exit_codes.h"
 #include "cli/run_command.h"
 #include "io/output_dir.h"
 #include "io/summary.h"
 #include "io/text_file.h"
+#include "scenario/input_error.h"
 #include "scenario/scenario.h"
 #include "validate/validate.h"
-#include "cli/exit_codes.h"
 
 namespace xquad {
 
 int ValidateCommand(const ValidateOptions& opt, const std::atomic<int>* stop) {
   std::vector<Override> overrides;
-  for (const std::string& text : opt.sets) overrides.push_back(ParseOverride(text));
+  for (const std::string& text : opt.sets) {
+    overrides.push_back(ParseOverride(text));
+    if (overrides.back().key_path == "physics.plant") {
+      throw InputError("error: --set: physics.plant: validate runs the scenario on every plant; leave it out");
+    }
+  }
   const Scenario scenario = LoadScenario(opt.scenario_path, overrides);
   const std::string out_dir = opt.out_dir.empty()
                                   ? (std::filesystem::path("results") / scenario.name / "validation").string()
                                   : opt.out_dir;
 
+  OutputDir out(out_dir);  // a bad --out fails here, before the runs
   const ValidationResult result = Validate(scenario, stop);
   if (result.status == RunStatus::kInterrupted) {
     std::fprintf(stderr, "%s\n", result.message.c_str());
@@ -29,7 +36,6 @@ int ValidateCommand(const ValidateOptions& opt, const std::atomic<int>* stop) {
   }
 
   const std::string report = ValidationReport(scenario, result);
-  OutputDir out(out_dir);
   WriteJsonFile(out.Staged("validation.json"), ValidationJson(scenario, result));
   WriteTextFile(out.Staged("report.md"), report);
   out.Commit();

@@ -1,5 +1,6 @@
 #include "control/pd.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace xquad {
@@ -18,7 +19,10 @@ double CollectiveThrustN(const PdGains& g, double mass_kg, double gravity_mps2, 
   const double weight_N = mass_kg * gravity_mps2;
   if (!altitude_hold) return weight_N;
   const double f = weight_N + g.altitude.kp * (r.z_m - m.z_m) - g.altitude.kd * m.vz_mps;
-  return f / (std::cos(m.attitude.roll_rad) * std::cos(m.attitude.pitch_rad));
+  // Tilt compensation 1/(cos roll cos pitch), at most 1/kMinTiltCos: near 90° of tilt it would grow without
+  // bound, and turn negative upside down.
+  const double tilt_cos = std::cos(m.attitude.roll_rad) * std::cos(m.attitude.pitch_rad);
+  return f / std::max(tilt_cos, kMinTiltCos);
 }
 
 }  // namespace xquad

@@ -45,8 +45,11 @@ struct Reference {
 /// Body torques of PD on the error e = ref - measured, derivative on the body rate.
 Eigen::Vector3d PdTorque(const PdGains& g, const Measurement& m, const Reference& r);
 
+/// Smallest cos roll·cos pitch the altitude hold compensates for (60° of tilt: at most twice the thrust).
+inline constexpr double kMinTiltCos = 0.5;
+
 /// Collective thrust: m g when translation is locked; with free translation, the altitude hold
-/// (m g + kp (z_ref - z) - kd ż) / (cos roll cos pitch).
+/// (m g + kp (z_ref - z) - kd ż) / max(cos roll cos pitch, kMinTiltCos).
 double CollectiveThrustN(const PdGains& g, double mass_kg, double gravity_mps2, bool altitude_hold,
                          const Measurement& m, const Reference& r);
 

@@ -252,6 +252,7 @@ PaperSummary ReproducePaper(const PaperOptions& opt, const std::atomic<int>* sto
   scenarios.reserve(runs.size());
   for (const PaperRun& p : runs) scenarios.push_back(LoadScenario(PaperScenarioPath(p.disturbance), p.overrides));
 
+  OutputDir out(opt.out_dir);  // a bad --out fails here, before the runs
   std::vector<PaperRunOutcome> outcomes(runs.size());
   const int n = static_cast<int>(runs.size());
   Progress progress("paper", n, "runs", opt.progress);
@@ -270,7 +271,6 @@ PaperSummary ReproducePaper(const PaperOptions& opt, const std::atomic<int>* sto
   if (summary.interrupted) return summary;  // a stopped reproduction leaves the previous results as they were
 
   summary.claims = CheckClaims(runs, outcomes);
-  OutputDir out(opt.out_dir);
   WriteTextFile(out.Staged("paper_table.csv"), PaperTableCsv(runs, outcomes));
   WriteTextFile(out.Staged("paper_table.md"), PaperTableMarkdown(runs, outcomes));
   WritePaperFigures(runs, outcomes, fs::path(out.Staged("paper_table.md")).parent_path().string(), opt.figures);

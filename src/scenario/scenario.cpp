@@ -37,6 +37,7 @@ class Decoder {
   [[noreturn]] void Fail(const std::string& path, const std::string& what) const {
     throw InputError(fmt::format("error: {}: {}: {}", tree_.Where(path), path, what));
   }
+  std::string Where(const std::string& path) const { return tree_.Where(path); }
   [[noreturn]] void FailAt(const YAML::Node& n, const std::string& path, const std::string& what) const {
     throw InputError(fmt::format("error: {}: {}: {}", tree_.WhereAt(path, n.Mark()), path, what));
   }
@@ -195,7 +196,8 @@ void Validate(const Scenario& s, const Decoder& d) {
   if (s.physics.dt_s > s.duration_s) d.Fail("physics.dt_s", "must not exceed duration_s");
   const double steps = s.duration_s / s.physics.dt_s;
   if (std::abs(steps - std::round(steps)) > 1e-6) {  // absolute, in steps: 1e-6 allows only rounding
-    d.Fail("duration_s", fmt::format("must be a whole number of physics steps (duration_s / dt_s = {})", steps));
+    d.Fail("duration_s", fmt::format("must be a whole number of physics steps: duration_s / physics.dt_s = {} "
+                                     "(physics.dt_s = {} from {})", steps, s.physics.dt_s, d.Where("physics.dt_s")));
   }
   // The metrics keep every step's error (24 bytes a step): 1e8 steps is 2.4 GB, a day of flight at 1 ms.
   if (steps > 1e8) d.Fail("duration_s", fmt::format("{} physics steps; at most 1e8 (raise dt_s or shorten the run)", steps));

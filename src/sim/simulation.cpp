@@ -117,8 +117,6 @@ RunResult Simulate(const Scenario& s, LogSink* sink, const std::atomic<int>* sto
     e_roll.push_back(ref.attitude.roll_rad - att.roll_rad);
     e_pitch.push_back(ref.attitude.pitch_rad - att.pitch_rad);
     e_yaw.push_back(WrapAngle(ref.attitude.yaw_rad - att.yaw_rad));
-    if (u.saturated) ++result.saturated_steps;
-    if (controller.has_afc()) tau_est_err_sq += (u.tau_est_B - tau_dist_B.head<2>()).cwiseAbs2();
     if (sink != nullptr && k % s.output.log_every == 0) {
       row.t_s = t;
       row.attitude = att;
@@ -150,7 +148,10 @@ RunResult Simulate(const Scenario& s, LogSink* sink, const std::atomic<int>* sto
       result.message = fmt::format("interrupted at t = {} s", t);
       break;
     }
+    // Per-step statistics count the steps taken: the final sample has no step (and no fresh command).
     for (double w : input.w_radps) rotor_dev_sq += (w - result.hover_speed_radps) * (w - result.hover_speed_radps);
+    if (u.saturated) ++result.saturated_steps;
+    if (controller.has_afc()) tau_est_err_sq += (u.tau_est_B - tau_dist_B.head<2>()).cwiseAbs2();
     plant->Step(input, dt);
   }
 
@@ -158,11 +159,11 @@ RunResult Simulate(const Scenario& s, LogSink* sink, const std::atomic<int>* sto
   result.roll = ComputeAxisMetrics(e_roll, dt, s.metrics.band_rad);
   result.pitch = ComputeAxisMetrics(e_pitch, dt, s.metrics.band_rad);
   result.yaw = ComputeAxisMetrics(e_yaw, dt, s.metrics.band_rad);
-  const double n = static_cast<double>(e_roll.size());
-  result.rotor_rms_deviation_radps = k > 0 ? std::sqrt(rotor_dev_sq / (kRotorCount * static_cast<double>(k))) : 0.0;
+  const double taken = static_cast<double>(std::max(k, 1LL));  // steps taken (k = 0: nothing accumulated)
+  result.rotor_rms_deviation_radps = std::sqrt(rotor_dev_sq / (kRotorCount * taken));
   if (controller.has_afc()) {
-    result.tau_est_rms_error_x_Nm = std::sqrt(tau_est_err_sq.x() / n);
-    result.tau_est_rms_error_y_Nm = std::sqrt(tau_est_err_sq.y() / n);
+    result.tau_est_rms_error_x_Nm = std::sqrt(tau_est_err_sq.x() / taken);
+    result.tau_est_rms_error_y_Nm = std::sqrt(tau_est_err_sq.y() / taken);
   }
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;

@@ -216,6 +216,8 @@ SweepSummary RunSweep(const Sweep& sweep, const SweepOptions& opt, const std::at
   std::vector<long long> cases;
   for (long long i = opt.shard_index; i < n; i += opt.shard_count) cases.push_back(i);
   const long long m = static_cast<long long>(cases.size());
+  const std::string out_dir = opt.out_dir.empty() ? (fs::path("results") / sweep.name).string() : opt.out_dir;
+  OutputDir out(out_dir);  // a bad --out fails here, before hours of runs
 
   std::vector<RunResult> results(static_cast<size_t>(m));
   Progress progress(fmt::format("sweep {}", sweep.name), m, "cases", opt.progress);
@@ -226,7 +228,7 @@ SweepSummary RunSweep(const Sweep& sweep, const SweepOptions& opt, const std::at
 
   SweepSummary summary;
   summary.cases = m;
-  summary.out_dir = opt.out_dir.empty() ? (fs::path("results") / sweep.name).string() : opt.out_dir;
+  summary.out_dir = out_dir;
   for (const RunResult& r : results) {
     if (r.status == RunStatus::kDiverged) ++summary.diverged;
     if (r.status == RunStatus::kInterrupted) summary.interrupted = true;
@@ -239,7 +241,6 @@ SweepSummary RunSweep(const Sweep& sweep, const SweepOptions& opt, const std::at
   std::string csv = fmt::format("{}\n", fmt::join(ResultsColumns(sweep), ","));
   for (const std::string& r : rows) csv += r + "\n";
 
-  OutputDir out(summary.out_dir);
   WriteTextFile(out.Staged("results.csv"), csv);
   WriteTextFile(out.Staged("sweep.json"), ShardRecord(sweep.name, SweepFingerprint(scenarios), n, opt.shard_index,
                                                       opt.shard_count, cases));
@@ -261,6 +262,12 @@ std::pair<int, int> ParseShard(const std::string& text) {
 }
 
 void MergeSweepResults(const std::vector<std::string>& shard_dirs, const std::string& out_dir) {
+  for (const std::string& dir : shard_dirs) {
+    std::error_code ec;
+    if (fs::equivalent(dir, out_dir, ec)) {
+      throw InputError(fmt::format("error: --out: {}: is one of the shard folders; merge into a new folder", out_dir));
+    }
+  }
   using Json = nlohmann::json;
   Json first;
   std::string header;

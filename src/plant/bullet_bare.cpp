@@ -1,0 +1,71 @@
+#include "plant/bullet_bare.h"
+
+#include <btBulletDynamicsCommon.h>
+
+#include "plant/rotor_wrench.h"
+
+static_assert(sizeof(btScalar) == 8, "xquad needs Bullet in double precision (bullet-float64)");
+
+namespace xquad {
+namespace {
+
+btVector3 ToBt(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+Eigen::Vector3d FromBt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+
+}  // namespace
+
+RigidState RunBareBulletSteps(const Airframe& a, const PlantInput& in, double dt_s, long long steps) {
+  // The world of BulletPlant, built the same way (bullet_plant.cpp).
+  btDefaultCollisionConfiguration collision_config;
+  btCollisionDispatcher dispatcher(&collision_config);
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  btDiscreteDynamicsWorld world(&dispatcher, &broadphase, &solver, &collision_config);
+  btEmptyShape shape;
+  world.setGravity(btVector3(0.0, 0.0, -a.gravity_mps2));
+  const btVector3 inertia(a.inertia_kgm2[0], a.inertia_kgm2[1], a.inertia_kgm2[2]);
+  btRigidBody::btRigidBodyConstructionInfo info(a.mass_kg, nullptr, &shape, inertia);
+  info.m_linearDamping = 0.0;
+  info.m_angularDamping = 0.0;
+  info.m_linearSleepingThreshold = 0.0;
+  info.m_angularSleepingThreshold = 0.0;
+  btRigidBody body(info);
+  body.setActivationState(DISABLE_DEACTIVATION);
+  body.setFlags(body.getFlags() | BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
+  world.addRigidBody(&body);
+
+  // The input is constant: body-frame loads once, in the order BulletPlant::Step sums them.
+  btVector3 F_B[kRotorCount], p_BRi_B[kRotorCount];  // thrust [N], arm [m], per rotor
+  double q_drag_B = 0.0;                               // summed drag torque about body z [N m]
+  for (int i = 0; i < kRotorCount; ++i) {
+    F_B[i] = btVector3(0.0, 0.0, RotorThrustN(a, in.w_radps[i]));
+    p_BRi_B[i] = ToBt(RotorPosition_B(a, i));
+    q_drag_B += RotorDragTorqueNm(a, i, in.w_radps[i]);
+  }
+  const btVector3 tau_drag_B(0.0, 0.0, q_drag_B);
+  const btVector3 f_dist = ToBt(in.f_dist);
+  const btVector3 p_dist_B = ToBt(in.p_dist_B);
+  const bool dist_in_world = in.dist_frame == ForceFrame::kWorld;
+
+  for (long long k = 0; k < steps; ++k) {
+    const btMatrix3x3& R_WB = body.getWorldTransform().getBasis();
+    for (int i = 0; i < kRotorCount; ++i) body.applyForce(R_WB * F_B[i], R_WB * p_BRi_B[i]);
+    body.applyTorque(R_WB * tau_drag_B);
+    body.applyForce(dist_in_world ? f_dist : R_WB * f_dist, R_WB * p_dist_B);
+    world.stepSimulation(dt_s, 0, dt_s);
+  }
+
+  RigidState s;
+  const btTransform& tr = body.getWorldTransform();
+  const btQuaternion q = tr.getRotation();
+  s.p_WB_W = FromBt(tr.getOrigin());
+  s.v_WB_W = FromBt(body.getLinearVelocity());
+  s.q_WB = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z());
+  s.w_WB_B = FromBt(tr.getBasis().transpose() * body.getAngularVelocity());
+  world.removeRigidBody(&body);
+  return s;
+}
+
+int BulletVersion() { return btGetVersion(); }
+
+}  // namespace xquad
