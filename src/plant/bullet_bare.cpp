@@ -1,22 +1,17 @@
 #include "plant/bullet_bare.h"
 
-#include <btBulletDynamicsCommon.h>
-
+#include "plant/bullet_common.h"
 #include "plant/rotor_wrench.h"
-
-static_assert(sizeof(btScalar) == 8, "xquad needs Bullet in double precision (bullet-float64)");
 
 namespace xquad {
 namespace {
 
-btVector3 ToBt(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-Eigen::Vector3d FromBt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
 
 }  // namespace
 
 RigidState RunBareBulletSteps(const Airframe& a, const PlantInput& in, double dt_s, long long steps) {
   // The world of BulletPlant, built the same way (bullet_plant.cpp).
-  btDefaultCollisionConfiguration collision_config;
+  btDefaultCollisionConfiguration collision_config{ContactFreeCollisionInfo()};
   btCollisionDispatcher dispatcher(&collision_config);
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;

@@ -1,22 +1,17 @@
 #include "plant/bullet_plant.h"
 
-#include <btBulletDynamicsCommon.h>
-
+#include "plant/bullet_common.h"
 #include "plant/rotor_wrench.h"
-
-static_assert(sizeof(btScalar) == 8, "xquad needs Bullet in double precision (bullet-float64)");
 
 namespace xquad {
 namespace {
 
-btVector3 ToBt(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-Eigen::Vector3d FromBt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
 
 }  // namespace
 
 // Everything Bullet, owned here; destroyed in reverse order of construction.
 struct BulletPlant::World {
-  btDefaultCollisionConfiguration collision_config;
+  btDefaultCollisionConfiguration collision_config{ContactFreeCollisionInfo()};
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
@@ -31,6 +26,7 @@ struct BulletPlant::World {
 
 BulletPlant::BulletPlant(const Airframe& a, Translation translation)
     : airframe_(a), translation_(translation), world_(std::make_unique<World>()) {
+  for (int i = 0; i < kRotorCount; ++i) p_BRi_B_[i] = RotorPosition_B(a, i);
   world_->world.setGravity(btVector3(0.0, 0.0, -a.gravity_mps2));
   const btVector3 inertia(a.inertia_kgm2[0], a.inertia_kgm2[1], a.inertia_kgm2[2]);
   btRigidBody::btRigidBodyConstructionInfo info(a.mass_kg, nullptr, &world_->shape, inertia);
@@ -73,7 +69,7 @@ void BulletPlant::Step(const PlantInput& in, double dt_s) {
   double q_drag_B = 0.0;
   for (int i = 0; i < kRotorCount; ++i) {
     const btVector3 F_B(0.0, 0.0, RotorThrustN(airframe_, in.w_radps[i]));
-    body.applyForce(R_WB * F_B, R_WB * ToBt(RotorPosition_B(airframe_, i)));
+    body.applyForce(R_WB * F_B, R_WB * ToBt(p_BRi_B_[i]));
     q_drag_B += RotorDragTorqueNm(airframe_, i, in.w_radps[i]);
   }
   body.applyTorque(R_WB * btVector3(0.0, 0.0, q_drag_B));

@@ -1,6 +1,7 @@
 #pragma once
 // The Bullet plant: one btRigidBody in a btDiscreteDynamicsWorld, double precision. Bullet types stay in the .cpp.
 
+#include <array>
 #include <memory>
 
 #include "plant/plant.h"
@@ -27,6 +28,7 @@ class BulletPlant final : public Plant {
 
   Airframe airframe_;
   Translation translation_;
+  std::array<Eigen::Vector3d, kRotorCount> p_BRi_B_;  // rotor positions, body frame [m]; constant
   std::unique_ptr<World> world_;
   RigidState state_;
   Eigen::Vector3d p_locked_W_{0.0, 0.0, 0.0};
