@@ -80,6 +80,25 @@ TEST(PaperAfc, ReproducesEqs19To23OnOneStep) {
   EXPECT_NEAR(afc.tau_est_B().y(), -0.0025, 1e-12);
 }
 
+// The step loop's plumbing (SPEC §4 step 2): at step k the law gets the measured rate of step k and the
+// speeds applied over step k-1, AFC increment included. Replaying the log through a fresh PaperAfc with
+// exactly those inputs must give the logged w_afc bit for bit; feeding it the mixer's speeds, or the
+// speeds of step k, would not.
+TEST(PaperAfc, StepLoopFeedsItThePreviousStepsAppliedSpeeds) {
+  const Scenario s = PaperScenario("square", {{"duration_s", "0.5"}, {"controller.type", "pd_afc"},
+                                              {"controller.afc.form", "paper"}, {"controller.afc.csens", "0.15"}});
+  RecordingSink sink;
+  ASSERT_EQ(Simulate(s, &sink).status, RunStatus::kOk);
+  PaperAfc replay(s.model, s.controller.afc.csens);
+  RotorSpeeds applied_before;
+  applied_before.fill(HoverSpeedRadps(s.model));  // before the first step: hover
+  for (size_t k = 0; k + 1 < sink.rows.size(); ++k) {  // the final row has no update
+    const Eigen::Vector2d w_afc = replay.Update(sink.rows[k].w_WB_B, s.physics.dt_s, applied_before);
+    ASSERT_EQ(w_afc, sink.rows[k].w_afc_radps) << "step " << k;
+    applied_before = sink.rows[k].w_radps;
+  }
+}
+
 // The whole increment goes to each rotor (SPEC §4 step 6): w = 1000 + roll (+,+,-,-)·(-150) + pitch (-,+,+,-)·50
 // = (800, 900, 1200, 1100); a 1150 rad/s limit clamps rotor 3.
 TEST(PaperAfc, AddsWholeIncrementWithRollAndPitchPatternsThenClamps) {
