@@ -1,5 +1,9 @@
 #include "bench/bench.h"
 
+#include <benchmark/benchmark.h>
+#include <fmt/format.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -9,11 +13,6 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
-
-#include <benchmark/benchmark.h>
-#include <fmt/format.h>
 
 #include "cli/exit_codes.h"
 #include "io/csv.h"
@@ -130,9 +129,12 @@ double Median(std::vector<double> v) {
 
 const char* ScalingName(benchmark::CPUInfo::Scaling s) {
   switch (s) {
-    case benchmark::CPUInfo::ENABLED: return "enabled";
-    case benchmark::CPUInfo::DISABLED: return "disabled";
-    case benchmark::CPUInfo::UNKNOWN: break;
+    case benchmark::CPUInfo::ENABLED:
+      return "enabled";
+    case benchmark::CPUInfo::DISABLED:
+      return "disabled";
+    case benchmark::CPUInfo::UNKNOWN:
+      break;
   }
   return "unknown";
 }
@@ -209,9 +211,7 @@ nlohmann::ordered_json MeasureBench(const BenchOptions& opt, const std::atomic<i
       continue;
     }
     report[c.key] = Median(wall);
-    details[c.name] = {{"steps_per_s_samples", wall},
-                       {"cpu_steps_per_s", Median(cpu)},
-                       {"iterations", iterations}};
+    details[c.name] = {{"steps_per_s_samples", wall}, {"cpu_steps_per_s", Median(cpu)}, {"iterations", iterations}};
   }
   const auto rate = [&](const char* key) { return report[key].is_number() ? report[key].get<double>() : NAN; };
   const double ratio = rate("bullet_steps_per_s") / rate("bare_bullet_steps_per_s");
@@ -249,24 +249,27 @@ std::string BenchTable(const nlohmann::ordered_json& r) {
       r["repetitions"].get<int>());
   const auto num = [&](const char* key) { return r[key].is_number() ? r[key].get<double>() : NAN; };
   const double bare = num("bare_bullet_steps_per_s");
-  out += fmt::format("{:<15} {:>12} {:>10} {:>9} {:>14}\n", "benchmark", "steps/s", "us/step", "vs bare",
-                     "cpu steps/s");
+  out +=
+      fmt::format("{:<15} {:>12} {:>10} {:>9} {:>14}\n", "benchmark", "steps/s", "us/step", "vs bare", "cpu steps/s");
   for (const Case& c : kCases) {
     const double v = num(c.key);
     const auto& d = r["benchmarks"];
     const double cpu = d.contains(c.name) ? d[c.name]["cpu_steps_per_s"].get<double>() : NAN;
     out += fmt::format("{:<15} {:>12.0f} {:>10.3f} {:>9.3f} {:>14.0f}\n", c.name, v, 1e6 / v, v / bare, cpu);
   }
-  out += fmt::format("\nbullet_vs_bare_ratio {:.3f}: the share of the full Bullet loop's time spent in Bullet "
-                     "itself\n", num("bullet_vs_bare_ratio"));
+  out += fmt::format(
+      "\nbullet_vs_bare_ratio {:.3f}: the share of the full Bullet loop's time spent in Bullet "
+      "itself\n",
+      num("bullet_vs_bare_ratio"));
   std::string load;
   for (const auto& l : r["load_avg"]) load += fmt::format("{}{:.2f}", load.empty() ? "" : " ", l.get<double>());
   const int bullet = r["bullet_version"].get<int>();
-  out += fmt::format("machine: {} CPUs at {:.0f} MHz (scaling {}), load average {}; {} build, xquad {}, "
-                     "Bullet {}.{:02d} double\n",
-                     r["cpu_count"].get<int>(), r["cpu_mhz"].get<double>(), r["cpu_scaling"].get<std::string>(),
-                     load.empty() ? "unknown" : load, r["build_type"].get<std::string>(),
-                     r["xquad_version"].get<std::string>(), bullet / 100, bullet % 100);
+  out += fmt::format(
+      "machine: {} CPUs at {:.0f} MHz (scaling {}), load average {}; {} build, xquad {}, "
+      "Bullet {}.{:02d} double\n",
+      r["cpu_count"].get<int>(), r["cpu_mhz"].get<double>(), r["cpu_scaling"].get<std::string>(),
+      load.empty() ? "unknown" : load, r["build_type"].get<std::string>(), r["xquad_version"].get<std::string>(),
+      bullet / 100, bullet % 100);
   return out;
 }
 

@@ -3,9 +3,8 @@
 // Bullet step, measured by Google Benchmark on the paper's sine case (SPEC §8).
 
 #include <atomic>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace xquad {
 

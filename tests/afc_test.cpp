@@ -1,8 +1,8 @@
 #include "control/afc.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "scenario/input_error.h"
 #include "scenario/scenario.h"
@@ -38,16 +38,16 @@ void ExpectSameRuns(const Scenario& a, const Scenario& b) {
 TEST(PaperAfc, CsensZeroIsBitForBitPd) {
   const std::vector<Override> base = {{"duration_s", "3"}};
   std::vector<Override> afc = base;
-  afc.insert(afc.end(), {{"controller.type", "pd_afc"}, {"controller.afc.form", "paper"},
-                         {"controller.afc.csens", "0"}});
+  afc.insert(afc.end(),
+             {{"controller.type", "pd_afc"}, {"controller.afc.form", "paper"}, {"controller.afc.csens", "0"}});
   ExpectSameRuns(PaperScenario("sine", base), PaperScenario("sine", afc));
 }
 
 TEST(TorqueAfc, GainZeroIsBitForBitPd) {
   const std::vector<Override> base = {{"duration_s", "3"}};
   std::vector<Override> afc = base;
-  afc.insert(afc.end(), {{"controller.type", "pd_afc"}, {"controller.afc.form", "torque"},
-                         {"controller.afc.gain", "0"}});
+  afc.insert(afc.end(),
+             {{"controller.type", "pd_afc"}, {"controller.afc.form", "torque"}, {"controller.afc.gain", "0"}});
   ExpectSameRuns(PaperScenario("sine", base), PaperScenario("sine", afc));
 }
 
@@ -69,14 +69,15 @@ TEST(PaperAfc, ReproducesEqs19To23OnOneStep) {
   const Eigen::Vector2d w0 = afc.Update(Eigen::Vector3d(0.0, 0.0, 0.0), 0.001, hover);
   EXPECT_EQ(w0, Eigen::Vector2d(0.0, 0.0));
 
-  const Eigen::Vector2d w1 = afc.Update(Eigen::Vector3d(0.00226, -0.00026, 0.0), 0.001, {1010.0, 1000.0, 990.0, 1000.0});
+  const Eigen::Vector2d w1 =
+      afc.Update(Eigen::Vector3d(0.00226, -0.00026, 0.0), 0.001, {1010.0, 1000.0, 990.0, 1000.0});
   // 1e-9: the inputs 0.00226 and 0.00026 are not exact in binary; their rounding (~1e-19) divided by dt and
   // scaled by sqrt's slope stays far below it.
   EXPECT_NEAR(afc.gamma_afc_radps2().x(), -2.25, 1e-9);
   EXPECT_NEAR(afc.gamma_afc_radps2().y(), 0.25, 1e-9);
   EXPECT_NEAR(w1.x(), -150.0, 1e-9);
   EXPECT_NEAR(w1.y(), 50.0, 1e-9);
-  EXPECT_NEAR(afc.tau_est_B().x(), 0.0225, 1e-12);   // -I γ_afc, same rounding argument
+  EXPECT_NEAR(afc.tau_est_B().x(), 0.0225, 1e-12);  // -I γ_afc, same rounding argument
   EXPECT_NEAR(afc.tau_est_B().y(), -0.0025, 1e-12);
 }
 
@@ -85,13 +86,15 @@ TEST(PaperAfc, ReproducesEqs19To23OnOneStep) {
 // exactly those inputs must give the logged w_afc bit for bit; feeding it the mixer's speeds, or the
 // speeds of step k, would not.
 TEST(PaperAfc, StepLoopFeedsItThePreviousStepsAppliedSpeeds) {
-  const Scenario s = PaperScenario("square", {{"duration_s", "0.5"}, {"controller.type", "pd_afc"},
-                                              {"controller.afc.form", "paper"}, {"controller.afc.csens", "0.15"}});
+  const Scenario s = PaperScenario("square", {{"duration_s", "0.5"},
+                                              {"controller.type", "pd_afc"},
+                                              {"controller.afc.form", "paper"},
+                                              {"controller.afc.csens", "0.15"}});
   RecordingSink sink;
   ASSERT_EQ(Simulate(s, &sink).status, RunStatus::kOk);
   PaperAfc replay(s.model, s.controller.afc.csens);
   RotorSpeeds applied_before;
-  applied_before.fill(HoverSpeedRadps(s.model));  // before the first step: hover
+  applied_before.fill(HoverSpeedRadps(s.model));       // before the first step: hover
   for (size_t k = 0; k + 1 < sink.rows.size(); ++k) {  // the final row has no update
     const Eigen::Vector2d w_afc = replay.Update(sink.rows[k].w_WB_B, s.physics.dt_s, applied_before);
     ASSERT_EQ(w_afc, sink.rows[k].w_afc_radps) << "step " << k;
@@ -113,8 +116,10 @@ TEST(PaperAfc, AddsWholeIncrementWithRollAndPitchPatternsThenClamps) {
 // SPEC §4: the literal law's sqrt has infinite gain at 0, so w_afc flips sign every step at ~100 rad/s.
 // Kept on purpose (not filtered); this test pins the behaviour the README explains.
 TEST(PaperAfc, LiteralLawFlipsSignEveryStep) {
-  const Scenario s = PaperScenario("sine", {{"duration_s", "2"}, {"controller.type", "pd_afc"},
-                                    {"controller.afc.form", "paper"}, {"controller.afc.csens", "0.18"}});
+  const Scenario s = PaperScenario("sine", {{"duration_s", "2"},
+                                            {"controller.type", "pd_afc"},
+                                            {"controller.afc.form", "paper"},
+                                            {"controller.afc.csens", "0.18"}});
   RecordingSink sink;
   ASSERT_EQ(Simulate(s, &sink).status, RunStatus::kOk);
   int flips = 0, steps = 0;
@@ -133,9 +138,11 @@ TEST(PaperAfc, LiteralLawFlipsSignEveryStep) {
 // 2% of A·Loye: the estimate lags the truth by one step plus the filter's 1/(2π·50) s ≈ 3.2 ms; for the 0.4 Hz sine
 // that is 2π·0.4·4.2 ms ≈ 1.05% of the amplitude; for the constant case, only the start-up transient.
 void ExpectEstimateTracks(const std::string& waveform) {
-  const Scenario s = PaperScenario(waveform, {{"duration_s", "5"}, {"controller.type", "pd_afc"},
-                                      {"controller.afc.form", "torque"}, {"controller.afc.gain", "1"},
-                                      {"controller.afc.filter_hz", "50"}});
+  const Scenario s = PaperScenario(waveform, {{"duration_s", "5"},
+                                              {"controller.type", "pd_afc"},
+                                              {"controller.afc.form", "torque"},
+                                              {"controller.afc.gain", "1"},
+                                              {"controller.afc.filter_hz", "50"}});
   RecordingSink sink;
   ASSERT_EQ(Simulate(s, &sink).status, RunStatus::kOk);
   const double scale = 0.2 * 0.190;
@@ -152,8 +159,10 @@ TEST(TorqueAfc, EstimateTracksTrueTorqueSine) { ExpectEstimateTracks("sine"); }
 
 TEST(TorqueAfc, ConstantSteadyErrorBelowFivePercentOfPd) {
   const RunResult pd = Simulate(PaperScenario("constant"), nullptr);
-  const RunResult afc = Simulate(PaperScenario("constant", {{"controller.type", "pd_afc"}, {"controller.afc.form", "torque"},
-                                                    {"controller.afc.gain", "1"}, {"controller.afc.filter_hz", "50"}}),
+  const RunResult afc = Simulate(PaperScenario("constant", {{"controller.type", "pd_afc"},
+                                                            {"controller.afc.form", "torque"},
+                                                            {"controller.afc.gain", "1"},
+                                                            {"controller.afc.filter_hz", "50"}}),
                                  nullptr);
   ASSERT_TRUE(pd.roll.steady_state_error_rad && afc.roll.steady_state_error_rad);
   EXPECT_LT(std::abs(*afc.roll.steady_state_error_rad), 0.05 * std::abs(*pd.roll.steady_state_error_rad));

@@ -1,8 +1,8 @@
 #include "model/airframe.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace xquad {
 namespace {

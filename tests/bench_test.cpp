@@ -3,9 +3,9 @@
 
 #include "bench/bench.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "model/attitude.h"
 #include "plant/bullet_bare.h"

@@ -1,8 +1,8 @@
 #include "plant/bullet_plant.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "model/attitude.h"
 
@@ -40,9 +40,8 @@ TEST_P(BulletRotor, ThrustAtItsArmGivesRCrossF) {
   in.w_radps = {0.0, 0.0, 0.0, 0.0};
   in.w_radps[i] = 950.0;
   const double F = a.kt_Ns2 * 950.0 * 950.0;
-  const Eigen::Vector3d want =
-      RotorPosition_B(a, i).cross(Eigen::Vector3d(0.0, 0.0, F)) +
-      Eigen::Vector3d(0.0, 0.0, -RotorSpinSign(i) * a.kd_Nms2 * 950.0 * 950.0);
+  const Eigen::Vector3d want = RotorPosition_B(a, i).cross(Eigen::Vector3d(0.0, 0.0, F)) +
+                               Eigen::Vector3d(0.0, 0.0, -RotorSpinSign(i) * a.kd_Nms2 * 950.0 * 950.0);
   const Eigen::Vector3d got = MeasuredTorque_B(a, start, in);
   ExpectTorqueNear(got, want);
 
@@ -73,7 +72,7 @@ TEST(BulletPlant, OffsetForceGivesRCrossFInBodyAxesAtCombinedAngles) {
   start.q_WB = QuaternionFromEuler({0.3, -0.25, 0.4});
   PlantInput in;
   in.w_radps = {0.0, 0.0, 0.0, 0.0};
-  in.f_dist = Eigen::Vector3d(0.0, 0.0, -0.2);  // world down, like a weight
+  in.f_dist = Eigen::Vector3d(0.0, 0.0, -0.2);     // world down, like a weight
   in.p_dist_B = Eigen::Vector3d(0.08, 0.19, 0.0);  // Loxe and Loye both non-zero
   const Eigen::Vector3d want = in.p_dist_B.cross(start.q_WB.conjugate() * in.f_dist);
   ExpectTorqueNear(MeasuredTorque_B(a, start, in), want);

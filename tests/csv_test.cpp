@@ -1,15 +1,14 @@
 #include "io/csv.h"
 
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
-
-#include <unistd.h>
-
-#include <gtest/gtest.h>
 
 namespace xquad {
 namespace {
@@ -28,14 +27,14 @@ TEST(Csv, NumbersAreShortestRoundTrip) {
 
 TEST(Csv, HeaderCarriesTheContractColumns) {
   const auto& c = TimeseriesColumns();
-  const char* required[] = {"t_s",     "roll_rad", "pitch_rad", "yaw_rad",  "p_radps",  "q_radps",
-                            "r_radps", "x_m",      "y_m",       "z_m",      "w1_radps", "w2_radps",
-                            "w3_radps", "w4_radps", "dist_N"};
+  const char* required[] = {"t_s", "roll_rad", "pitch_rad", "yaw_rad",  "p_radps",  "q_radps",  "r_radps", "x_m",
+                            "y_m", "z_m",      "w1_radps",  "w2_radps", "w3_radps", "w4_radps", "dist_N"};
   for (const char* name : required) EXPECT_NE(std::find(c.begin(), c.end(), name), c.end()) << name;
 }
 
 TEST(Csv, WritesOneLinePerRowWithEveryColumn) {
-  const std::string path = (std::filesystem::temp_directory_path() / ("xquad_csv_test_" + std::to_string(::getpid()) + ".csv")).string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("xquad_csv_test_" + std::to_string(::getpid()) + ".csv")).string();
   {
     CsvWriter w(path);
     LogRow row;

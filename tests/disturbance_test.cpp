@@ -19,17 +19,17 @@ TEST(Disturbance, ConstantAndNone) {
 TEST(Disturbance, SinePeaksAtAQuarterPeriod) {
   const DisturbanceConfig d = Wave(Waveform::kSine);
   EXPECT_EQ(DisturbanceN(d, 0.0), 0.0);
-  EXPECT_NEAR(DisturbanceN(d, 0.625), 0.2, 1e-15);    // sin(π/2)
-  EXPECT_NEAR(DisturbanceN(d, 1.875), -0.2, 1e-15);   // sin(3π/2)
-  EXPECT_NEAR(DisturbanceN(d, 1.25), 0.0, 1e-15);     // sin(π), rounding of π
+  EXPECT_NEAR(DisturbanceN(d, 0.625), 0.2, 1e-15);   // sin(π/2)
+  EXPECT_NEAR(DisturbanceN(d, 1.875), -0.2, 1e-15);  // sin(3π/2)
+  EXPECT_NEAR(DisturbanceN(d, 1.25), 0.0, 1e-15);    // sin(π), rounding of π
 }
 
 TEST(Disturbance, SawtoothRisesFromMinusA) {
   const DisturbanceConfig d = Wave(Waveform::kSawtooth);
   EXPECT_DOUBLE_EQ(DisturbanceN(d, 0.0), -0.2);
-  EXPECT_NEAR(DisturbanceN(d, 1.25), 0.0, 1e-15);     // half period
-  EXPECT_NEAR(DisturbanceN(d, 2.5 - 1e-9), 0.2, 1e-9); // just before the wrap
-  EXPECT_NEAR(DisturbanceN(d, 2.5), -0.2, 1e-15);     // MATLAB sawtooth restarts at -A
+  EXPECT_NEAR(DisturbanceN(d, 1.25), 0.0, 1e-15);       // half period
+  EXPECT_NEAR(DisturbanceN(d, 2.5 - 1e-9), 0.2, 1e-9);  // just before the wrap
+  EXPECT_NEAR(DisturbanceN(d, 2.5), -0.2, 1e-15);       // MATLAB sawtooth restarts at -A
 }
 
 TEST(Disturbance, SquareIsPlusAForTheFirstHalf) {

@@ -1,8 +1,8 @@
 #include "metrics/metrics.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace xquad {
 namespace {

@@ -1,9 +1,9 @@
 #include "model/mixer.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <random>
-
-#include <gtest/gtest.h>
 
 namespace xquad {
 namespace {
@@ -14,9 +14,9 @@ TEST(Mixer, AllocationHasTheRowsOfEq9InSpecSigns) {
   const double arm = a.kt_Ns2 * a.arm_m * std::sin(M_PI / 4);  // effective arm L sin 45°
   const Eigen::Matrix4d expected =
       (Eigen::Matrix4d() << a.kt_Ns2, a.kt_Ns2, a.kt_Ns2, a.kt_Ns2,  //
-       arm, arm, -arm, -arm,                                        // τx: left rotors up rolls right side down
-       -arm, arm, arm, -arm,                                        // τy: back rotors up pitches nose down
-       -a.kd_Nms2, a.kd_Nms2, -a.kd_Nms2, a.kd_Nms2)                // τz: CCW rotors 1, 3 yaw the body CW
+       arm, arm, -arm, -arm,                                         // τx: left rotors up rolls right side down
+       -arm, arm, arm, -arm,                                         // τy: back rotors up pitches nose down
+       -a.kd_Nms2, a.kd_Nms2, -a.kd_Nms2, a.kd_Nms2)                 // τz: CCW rotors 1, 3 yaw the body CW
           .finished();
   // Entries ~1e-8..1e-6: agreement to 1e-15 of the largest is rounding of sin/cos and products.
   EXPECT_LT((m - expected).cwiseAbs().maxCoeff(), 1e-15 * expected.cwiseAbs().maxCoeff());

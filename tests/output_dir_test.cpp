@@ -1,12 +1,11 @@
 #include "io/output_dir.h"
 
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include <unistd.h>
-
-#include <gtest/gtest.h>
 
 #include "scenario/input_error.h"
 #include "test_support.h"

@@ -1,14 +1,14 @@
 #include "plant/paper_plant.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "model/attitude.h"
 #include "plant/rigid_plant.h"
 #include "scenario/scenario.h"
-#include "validate/validate.h"
 #include "test_support.h"
+#include "validate/validate.h"
 
 namespace xquad {
 namespace {

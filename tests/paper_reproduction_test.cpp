@@ -1,14 +1,13 @@
 #include "paper/paper_reproduction.h"
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
-#include <sstream>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "cli/run_command.h"
 #include "io/text_file.h"
@@ -109,7 +108,8 @@ TEST(PaperReproduction, TableHasOneLinePerClaim) {
   const std::string md = PaperTableMarkdown(runs, outcomes);
   size_t lines = 0;
   for (size_t p = md.find("**holds**"); p != std::string::npos; p = md.find("**holds**", p + 1)) ++lines;
-  for (size_t p = md.find("**does not hold**"); p != std::string::npos; p = md.find("**does not hold**", p + 1)) ++lines;
+  for (size_t p = md.find("**does not hold**"); p != std::string::npos; p = md.find("**does not hold**", p + 1))
+    ++lines;
   EXPECT_EQ(lines, claims.size());
 }
 

@@ -1,12 +1,12 @@
 #include "sim/parallel_for.h"
 
+#include <gtest/gtest.h>
+
 #include <atomic>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace xquad {
 namespace {
@@ -18,8 +18,10 @@ TEST(ParallelFor, RunsEveryIndexExactlyOnce) {
       std::atomic<int> total{0};
       ParallelFor(n, jobs, [&](int i) {
         ++total;
-        if (i >= 0 && i < n) ++calls[i];
-        else ++calls[n];
+        if (i >= 0 && i < n)
+          ++calls[i];
+        else
+          ++calls[n];
       });
       SCOPED_TRACE("jobs " + std::to_string(jobs) + ", n " + std::to_string(n));
       EXPECT_EQ(total.load(), n);

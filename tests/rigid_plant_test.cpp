@@ -1,8 +1,8 @@
 #include "plant/rigid_plant.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "model/attitude.h"
 #include "plant/rotor_wrench.h"
@@ -144,7 +144,7 @@ TEST(RigidPlant, LockedTranslationKeepsPosition) {
   RigidState s;
   s.p_WB_W = Eigen::Vector3d(1.0, 2.0, 3.0);
   plant.Reset(s);
-  Advance(&plant, NoLoads(), 1.0);  // free fall, were it not locked
+  Advance(&plant, NoLoads(), 1.0);            // free fall, were it not locked
   EXPECT_EQ(plant.state().p_WB_W, s.p_WB_W);  // untouched, bit for bit
   EXPECT_EQ(plant.state().v_WB_W, Eigen::Vector3d::Zero().eval());
 }

@@ -1,9 +1,9 @@
 #include "plant/rotor_wrench.h"
 
-#include <cmath>
+#include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
-#include <gtest/gtest.h>
+#include <cmath>
 
 #include "test_support.h"
 

@@ -1,10 +1,10 @@
 #include "scenario/scenario.h"
 
-#include <filesystem>
-#include <fstream>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "scenario/input_error.h"
 #include "test_support.h"
@@ -141,7 +141,8 @@ TEST(Scenario, NameMustBeAPlainFolderName) {
 }
 
 TEST(Scenario, ControlRateMustDivideThePhysicsRate) {
-  EXPECT_THAT(ErrorOf("", {{"controller.rate_Hz", "300"}}), HasSubstr("--set: controller.rate_Hz: must be the physics rate"));
+  EXPECT_THAT(ErrorOf("", {{"controller.rate_Hz", "300"}}),
+              HasSubstr("--set: controller.rate_Hz: must be the physics rate"));
   EXPECT_THAT(ErrorOf("", {{"controller.rate_Hz", "2000"}}), HasSubstr("controller.rate_Hz"));
   EXPECT_EQ(LoadScenario("", {{"controller.rate_Hz", "250"}}).controller.rate_Hz, 250.0);
 }

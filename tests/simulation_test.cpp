@@ -1,12 +1,13 @@
 #include "sim/simulation.h"
-#include "test_support.h"
+
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <complex>
 #include <csignal>
 #include <thread>
 
-#include <gtest/gtest.h>
+#include "test_support.h"
 
 namespace xquad {
 namespace {
@@ -22,15 +23,15 @@ double ConstantCaseEquilibriumRad(double kp, double a_loye) {
 }
 
 TEST(Simulation, HoverWithoutDisturbanceStaysLevelAndAtAltitude) {
-  const Scenario s = PaperScenario("sine", {{"disturbance.waveform", "none"}, {"physics.translation", "free"},
-                                    {"duration_s", "10"}});
+  const Scenario s =
+      PaperScenario("sine", {{"disturbance.waveform", "none"}, {"physics.translation", "free"}, {"duration_s", "10"}});
   RecordingSink sink;
   const RunResult r = Simulate(s, &sink);
   ASSERT_EQ(r.status, RunStatus::kOk);
   double max_att = 0.0, max_dz = 0.0;
   for (const LogRow& row : sink.rows) {
-    max_att = std::max({max_att, std::abs(row.attitude.roll_rad), std::abs(row.attitude.pitch_rad),
-                        std::abs(row.attitude.yaw_rad)});
+    max_att = std::max(
+        {max_att, std::abs(row.attitude.roll_rad), std::abs(row.attitude.pitch_rad), std::abs(row.attitude.yaw_rad)});
     max_dz = std::max(max_dz, std::abs(row.p_WB_W.z()));
   }
   EXPECT_LT(max_att, 1e-9);  // the bound: only rounding may move a balanced hover
@@ -75,9 +76,9 @@ TEST(Simulation, SineDisturbanceAmplitudeMatchesTheForcedResponse) {
   // nonlinear peak below it, by ~2.3%.
   const double w = 2.0 * M_PI * s.disturbance.frequency_Hz;
   const double ixx = s.model.inertia_kgm2[0];
-  const double linear = s.disturbance.amplitude_N * s.disturbance.offset_m[1] /
-                        std::abs(std::complex<double>(s.controller.gains.roll.kp - ixx * w * w,
-                                                      s.controller.gains.roll.kd * w));
+  const double linear =
+      s.disturbance.amplitude_N * s.disturbance.offset_m[1] /
+      std::abs(std::complex<double>(s.controller.gains.roll.kp - ixx * w * w, s.controller.gains.roll.kd * w));
   EXPECT_NEAR(linear, 0.409, 5e-4);
   EXPECT_NEAR(exact / linear, 1.0 - 0.023, 0.003);
 }
@@ -154,8 +155,10 @@ TEST(Simulation, UnstableGainsDivergeWithAMessage) {
 
 TEST(Simulation, RatesBeyondAQuarterTurnPerStepAreDivergence) {
   // 900 rad/s at dt = 1 ms turns 0.9 rad per step: past Bullet's silent π/4 cap, so not a result.
-  const RunResult r = Simulate(PaperScenario("sine", {{"initial.p_radps", "900"}, {"controller.roll.kp", "0"},
-                                                      {"controller.roll.kd", "0"}, {"duration_s", "0.01"}}),
+  const RunResult r = Simulate(PaperScenario("sine", {{"initial.p_radps", "900"},
+                                                      {"controller.roll.kp", "0"},
+                                                      {"controller.roll.kd", "0"},
+                                                      {"duration_s", "0.01"}}),
                                nullptr);
   EXPECT_EQ(r.status, RunStatus::kDiverged);
   EXPECT_NE(r.message.find("the step is too coarse"), std::string::npos) << r.message;

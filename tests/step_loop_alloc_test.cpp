@@ -2,15 +2,14 @@
 // global operator new, and Bullet's own allocator hook, to count allocations: a run of 2N steps must
 // allocate exactly as often as a run of N steps, so nothing allocates per step — set-up may.
 
+#include <LinearMath/btAlignedAllocator.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <new>
-
-#include <LinearMath/btAlignedAllocator.h>
-#include <unistd.h>
-
-#include <gtest/gtest.h>
 
 #include "io/csv.h"
 #include "sim/simulation.h"
@@ -40,7 +39,8 @@ namespace {
 long long AllocationsOfARun(const std::string& scenario, double duration_s, bool log) {
   const Scenario s = LoadScenario(std::string(XQUAD_SOURCE_DIR) + "/scenarios/paper/" + scenario + ".yaml",
                                   {{"duration_s", std::to_string(duration_s)}});
-  const std::string path = (std::filesystem::temp_directory_path() / ("xquad_alloc_test_" + std::to_string(::getpid()) + ".csv")).string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("xquad_alloc_test_" + std::to_string(::getpid()) + ".csv")).string();
   CsvWriter csv(path);
   const long long before = g_allocations.load();
   Simulate(s, log ? &csv : nullptr);

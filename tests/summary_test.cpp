@@ -1,8 +1,8 @@
 #include "io/summary.h"
 
-#include <string>
-
 #include <gtest/gtest.h>
+
+#include <string>
 
 namespace xquad {
 namespace {
@@ -26,8 +26,8 @@ TEST(Summary, HasTheSpecKeys) {
   }
   for (const char* axis : {"roll", "pitch", "yaw"}) {
     ASSERT_TRUE(j["metrics"].contains(axis)) << axis;
-    for (const char* key : {"max_abs_error_rad", "rms_error_rad", "settling_time_s", "settling_to_final_s",
-                            "steady_state_error_rad"}) {
+    for (const char* key :
+         {"max_abs_error_rad", "rms_error_rad", "settling_time_s", "settling_to_final_s", "steady_state_error_rad"}) {
       EXPECT_TRUE(j["metrics"][axis].contains(key)) << axis << "." << key;
     }
   }
@@ -58,9 +58,8 @@ TEST(Summary, EmptyOptionalsAreNull) {
   EXPECT_TRUE(j["metrics"]["pitch"]["settling_to_final_s"].is_null());
   EXPECT_TRUE(j["metrics"]["pitch"]["steady_state_error_rad"].is_null());
   EXPECT_FALSE(j["metrics"]["roll"]["settling_time_s"].is_null());
-  EXPECT_EQ(j["metrics"]["pitch"].dump(),
-            R"({"max_abs_error_rad":0.0,"rms_error_rad":0.0,"settling_time_s":null,)"
-            R"("settling_to_final_s":null,"steady_state_error_rad":null})");
+  EXPECT_EQ(j["metrics"]["pitch"].dump(), R"({"max_abs_error_rad":0.0,"rms_error_rad":0.0,"settling_time_s":null,)"
+                                          R"("settling_to_final_s":null,"steady_state_error_rad":null})");
 }
 
 TEST(Summary, StatusNamesAreOkDivergedInterrupted) {

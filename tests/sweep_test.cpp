@@ -1,5 +1,7 @@
 #include "sweep/sweep.h"
 
+#include <fmt/format.h>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -8,9 +10,6 @@
 #include <optional>
 #include <sstream>
 #include <utility>
-
-#include <fmt/format.h>
-#include <gtest/gtest.h>
 
 #include "io/text_file.h"
 #include "scenario/input_error.h"
@@ -48,7 +47,7 @@ TEST(Sweep, RangeRoundsTo12SignificantDigits) {
   const std::vector<std::string> v = RangeValues(0.0, 0.30, 0.01);
   ASSERT_EQ(v.size(), 31u);  // 0, 0.01, ..., 0.30: the end is included despite 30·0.01 = 0.30000000000000004
   EXPECT_EQ(v.front(), "0");
-  EXPECT_EQ(v[7], "0.07");   // 7·0.01 = 0.07000000000000001 before rounding
+  EXPECT_EQ(v[7], "0.07");  // 7·0.01 = 0.07000000000000001 before rounding
   EXPECT_EQ(v.back(), "0.3");
 }
 
@@ -100,11 +99,12 @@ std::vector<std::pair<std::string, Metric>> ExpectedMetrics() {
 // exactly the metrics of that case run alone with Simulate.
 TEST(Sweep, ResultsRowsEqualSingleRunsInCaseOrder) {
   const TempDir dir;
-  const std::string path = dir.Write("s.yaml", "base: " + kBase + "\n"
-                                               "set: {duration_s: 0.5, controller.type: pd_afc}\n"
-                                               "grid:\n"
-                                               "  disturbance.waveform: [sine, square]\n"
-                                               "  controller.afc.csens: [0, 0.18]\n");
+  const std::string path = dir.Write("s.yaml", "base: " + kBase +
+                                                   "\n"
+                                                   "set: {duration_s: 0.5, controller.type: pd_afc}\n"
+                                                   "grid:\n"
+                                                   "  disturbance.waveform: [sine, square]\n"
+                                                   "  controller.afc.csens: [0, 0.18]\n");
   RunSweep(LoadSweep(path), Quiet(dir / "out", 2), nullptr);
   const auto table = ParseCsv(ReadTextFile(dir / "out/results.csv"));
   const std::vector<std::pair<std::string, std::string>> cases = {
@@ -146,11 +146,12 @@ TEST(Sweep, ResultsRowsEqualSingleRunsInCaseOrder) {
 // -j changes no byte of results.csv (SPEC §8).
 TEST(Sweep, ResultsCsvIsTheSameBytesForOneAndThreeJobs) {
   const TempDir dir;
-  const Sweep s = LoadSweep(dir.Write("s.yaml", "base: " + kBase + "\n"
-                                                "set: {duration_s: 0.3, controller.type: pd_afc}\n"
-                                                "grid:\n"
-                                                "  disturbance.waveform: [sine, sawtooth]\n"
-                                                "  controller.afc.csens: {from: 0, to: 0.2, step: 0.1}\n"));
+  const Sweep s = LoadSweep(dir.Write("s.yaml", "base: " + kBase +
+                                                    "\n"
+                                                    "set: {duration_s: 0.3, controller.type: pd_afc}\n"
+                                                    "grid:\n"
+                                                    "  disturbance.waveform: [sine, sawtooth]\n"
+                                                    "  controller.afc.csens: {from: 0, to: 0.2, step: 0.1}\n"));
   ASSERT_EQ(CaseCount(s), 6);
   RunSweep(s, Quiet(dir / "j1", 1), nullptr);
   RunSweep(s, Quiet(dir / "j3", 3), nullptr);
@@ -158,10 +159,11 @@ TEST(Sweep, ResultsCsvIsTheSameBytesForOneAndThreeJobs) {
 }
 
 // The six-case sweep of the -j test, sharded three ways and merged: the same bytes as one unsharded run.
-const char* const kSmallSweep = "set: {duration_s: 0.3, controller.type: pd_afc}\n"
-                                "grid:\n"
-                                "  disturbance.waveform: [sine, sawtooth]\n"
-                                "  controller.afc.csens: {from: 0, to: 0.2, step: 0.1}\n";
+const char* const kSmallSweep =
+    "set: {duration_s: 0.3, controller.type: pd_afc}\n"
+    "grid:\n"
+    "  disturbance.waveform: [sine, sawtooth]\n"
+    "  controller.afc.csens: {from: 0, to: 0.2, step: 0.1}\n";
 
 SweepOptions Shard(const std::string& out_dir, int k, int n) {
   SweepOptions o = Quiet(out_dir, 1);
@@ -239,8 +241,8 @@ TEST(Sweep, BadFileErrorsNameFileLineColumnAndKey) {
       {base + "set:\n  duration_s: 1\n  duration_s: 2\n", "4:3: set.duration_s: the key is given twice"},
       {base + "base: x.yaml\n", "2:1: base: the key is given twice"},
       {"grid: {duration_s: [1]}\n", "1:1: base: required: the base scenario file"},
-      {"base: nofile.yaml\n",
-       fmt::format("1:7: base: no file '{}' (a relative path starts at the sweep file's folder)", (dir / "nofile.yaml").string())},
+      {"base: nofile.yaml\n", fmt::format("1:7: base: no file '{}' (a relative path starts at the sweep file's folder)",
+                                          (dir / "nofile.yaml").string())},
   };
   for (const auto& [text, expected] : cases) {
     const std::string path = dir.Write("bad.yaml", text);
@@ -270,28 +272,32 @@ TEST(Sweep, SetAndGridErrorsPointAtTheSweepFile) {
 // did not run: an error naming both keys and where they are.
 TEST(Sweep, OverlappingKeysAreRejected) {
   const TempDir dir;
-  const std::string nested = dir.Write("nested.yaml", "base: " + kBase + "\ngrid:\n  controller.roll.kp: [1, 2]\n"
-                                                      "  controller.roll: [{kp: 3}]\n");
+  const std::string nested = dir.Write("nested.yaml", "base: " + kBase +
+                                                          "\ngrid:\n  controller.roll.kp: [1, 2]\n"
+                                                          "  controller.roll: [{kp: 3}]\n");
   EXPECT_EQ(ErrorOf([&] { LoadSweep(nested); }),
             "error: " + nested + ":4:3: grid.controller.roll: overlaps grid.controller.roll.kp at " + nested +
                 ":3:3: one key holds the other, so one would overwrite the other; give each key once, and no key "
                 "inside another");
-  const std::string twice = dir.Write("twice.yaml", "base: " + kBase + "\nset: {controller.roll.kp: 1}\n"
-                                                    "grid:\n  controller.roll.kp: [1, 2]\n");
+  const std::string twice = dir.Write("twice.yaml", "base: " + kBase +
+                                                        "\nset: {controller.roll.kp: 1}\n"
+                                                        "grid:\n  controller.roll.kp: [1, 2]\n");
   EXPECT_EQ(ErrorOf([&] { LoadSweep(twice); }),
             "error: " + twice + ":4:3: grid.controller.roll.kp: overlaps set.controller.roll.kp at " + twice +
                 ":2:7: the same key twice; give each key once, and no key inside another");
   // A prefix only at a dot: disturbance.start and disturbance.start_s are different keys.
-  const std::string apart = dir.Write("apart.yaml", "base: " + kBase + "\nset: {disturbance.start_s: 1}\n"
-                                                    "grid:\n  disturbance.start: [1]\n");
+  const std::string apart = dir.Write("apart.yaml", "base: " + kBase +
+                                                        "\nset: {disturbance.start_s: 1}\n"
+                                                        "grid:\n  disturbance.start: [1]\n");
   EXPECT_EQ(ErrorOf([&] { LoadSweep(apart); }), "no error");
 }
 
 // `model` (a file) and `model.X` may be combined: LoadScenario applies `model` before any `model.X`.
 TEST(Sweep, ModelFileWithModelKeysIsNoOverlap) {
   const TempDir dir;
-  const std::string path = dir.Write("s.yaml", "base: " + kBase + "\nset: {model.mass_kg: 1.5}\n"
-                                               "grid:\n  model: [tamami2014.yaml]\n");
+  const std::string path = dir.Write("s.yaml", "base: " + kBase +
+                                                   "\nset: {model.mass_kg: 1.5}\n"
+                                                   "grid:\n  model: [tamami2014.yaml]\n");
   const Sweep s = LoadSweep(path);
   EXPECT_EQ(LoadScenario(s.base_path, CaseOverrides(s, 0)).model.mass_kg, 1.5);
 }

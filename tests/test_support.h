@@ -1,15 +1,14 @@
 #pragma once
 // Small helpers shared by the tests: scenarios from the repository, a sink that keeps rows, test airframes.
 
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
-
-#include <gtest/gtest.h>
 
 #include "plant/plant.h"
 #include "scenario/scenario.h"

@@ -1,8 +1,8 @@
 #include "validate/validate.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "scenario/scenario.h"
 

@@ -1,9 +1,9 @@
 #include "scenario/yaml_tree.h"
 
-#include <string>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <string>
 
 #include "scenario/input_error.h"
 

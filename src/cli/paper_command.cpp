@@ -2,8 +2,8 @@
 
 #include <cstdio>
 
-#include "cli/run_command.h"
 #include "cli/exit_codes.h"
+#include "cli/run_command.h"
 #include "io/progress.h"
 #include "paper/paper_reproduction.h"
 

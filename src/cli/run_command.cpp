@@ -1,10 +1,10 @@
 #include "cli/run_command.h"
 
+#include <fmt/format.h>
+
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
-
-#include <fmt/format.h>
 
 #include "io/csv.h"
 #include "io/output_dir.h"
@@ -35,11 +35,13 @@ int RunCommand(const RunOptions& opt, const std::atomic<int>* stop) {
                  result.roll.max_abs_error_rad, result.roll.rms_error_rad);
   }
   switch (result.status) {
-    case RunStatus::kOk: return kExitOk;
+    case RunStatus::kOk:
+      return kExitOk;
     case RunStatus::kDiverged:
       std::fprintf(stderr, "error: %s\n", result.message.c_str());
       return kExitDiverged;
-    case RunStatus::kInterrupted: return StoppedExitCode(stop);
+    case RunStatus::kInterrupted:
+      return StoppedExitCode(stop);
   }
   return kExitOk;
 }

@@ -9,12 +9,11 @@
 
 namespace xquad {
 
-
 struct RunOptions {
-  std::string scenario_path;       ///< empty: the embedded default
-  std::string out_dir;             ///< empty: results/<scenario name>
-  std::string plant;               ///< empty: the scenario's physics.plant
-  std::vector<std::string> sets;   ///< "key.path=value" overrides, in order
+  std::string scenario_path;      ///< empty: the embedded default
+  std::string out_dir;            ///< empty: results/<scenario name>
+  std::string plant;              ///< empty: the scenario's physics.plant
+  std::vector<std::string> sets;  ///< "key.path=value" overrides, in order
   bool quiet = false;
 };
 

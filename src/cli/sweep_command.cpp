@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <tuple>
 
-#include "cli/run_command.h"
 #include "cli/exit_codes.h"
+#include "cli/run_command.h"
 #include "io/progress.h"
 #include "sweep/sweep.h"
 

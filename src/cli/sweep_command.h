@@ -10,8 +10,8 @@ namespace xquad {
 struct SweepCommandOptions {
   std::string sweep_path;
   std::string out_dir;  ///< empty: results/<sweep name>
-  int jobs = 1;          ///< cases at once (the CLI takes 1 to 256); outputs are the same bytes whatever it is
-  std::string shard;     ///< "K/N": run only the cases with number mod N = K; empty: all
+  int jobs = 1;         ///< cases at once (the CLI takes 1 to 256); outputs are the same bytes whatever it is
+  std::string shard;    ///< "K/N": run only the cases with number mod N = K; empty: all
 };
 
 /// Runs the sweep; returns the exit code (0 also when cases diverged: that is a result; 128 + signal when

@@ -24,9 +24,8 @@ int ValidateCommand(const ValidateOptions& opt, const std::atomic<int>* stop) {
     }
   }
   const Scenario scenario = LoadScenario(opt.scenario_path, overrides);
-  const std::string out_dir = opt.out_dir.empty()
-                                  ? (std::filesystem::path("results") / scenario.name / "validation").string()
-                                  : opt.out_dir;
+  const std::string out_dir =
+      opt.out_dir.empty() ? (std::filesystem::path("results") / scenario.name / "validation").string() : opt.out_dir;
 
   OutputDir out(out_dir);  // a bad --out fails here, before the runs
   const ValidationResult result = Validate(scenario, stop);

@@ -8,10 +8,10 @@
 namespace xquad {
 
 struct ValidateOptions {
-  std::string scenario_path;       ///< required
-  std::string out_dir;             ///< empty: results/<scenario name>/validation
-  std::vector<std::string> sets;   ///< "key.path=value" overrides, in order
-  bool quiet = false;              ///< no report on stdout
+  std::string scenario_path;      ///< required
+  std::string out_dir;            ///< empty: results/<scenario name>/validation
+  std::vector<std::string> sets;  ///< "key.path=value" overrides, in order
+  bool quiet = false;             ///< no report on stdout
 };
 
 /// Cross-validates one scenario and writes its results; returns 0 when the checks pass, 1 when they fail,

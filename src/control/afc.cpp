@@ -40,8 +40,14 @@ bool AddAfcSpeeds(const Eigen::Vector2d& w_afc_radps, double w_max_radps, RotorS
   for (int i = 0; i < kRotorCount; ++i) {
     double& w = (*w_radps)[i];
     w += kRollPattern[i] * w_afc_radps.x() + kPitchPattern[i] * w_afc_radps.y();
-    if (w < 0.0) { w = 0.0; clamped = true; }
-    if (w_max_radps > 0.0 && w > w_max_radps) { w = w_max_radps; clamped = true; }
+    if (w < 0.0) {
+      w = 0.0;
+      clamped = true;
+    }
+    if (w_max_radps > 0.0 && w > w_max_radps) {
+      w = w_max_radps;
+      clamped = true;
+    }
   }
   return clamped;
 }
@@ -59,12 +65,12 @@ Eigen::Vector2d PaperAfc::Update(const Eigen::Vector3d& w_WB_B, double dt_s, con
     gamma_afc_.setZero();
     return w_afc;
   }
-  const Eigen::Vector2d gamma = (pq - pq_prev_) / dt_s;            // eq. 19
+  const Eigen::Vector2d gamma = (pq - pq_prev_) / dt_s;  // eq. 19
   pq_prev_ = pq;
-  const Eigen::Vector2d W = SpeedDifferentials(w_applied_prev);    // eq. 20
+  const Eigen::Vector2d W = SpeedDifferentials(w_applied_prev);  // eq. 20
   for (int a = 0; a < 2; ++a) {
     const double gamma_ref = kt_L_ * W[a] * std::abs(W[a]) / inertia_[a];  // eq. 21 as printed
-    gamma_afc_[a] = gamma_ref - gamma[a];                                   // eq. 22
+    gamma_afc_[a] = gamma_ref - gamma[a];                                  // eq. 22
     w_afc[a] = csens_ * Sign(gamma_afc_[a]) * std::sqrt(std::abs(gamma_afc_[a]) * inertia_[a] / kt_L_);  // eq. 23
   }
   return w_afc;

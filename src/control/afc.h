@@ -5,9 +5,8 @@
 //   torque — the classic Hewit-Burdess loop: an estimated disturbance torque subtracted from the PD torque.
 // No Bullet, no scenario: inputs are the measured body rate and what the rotors applied on the previous step.
 
-#include <utility>
-
 #include <Eigen/Core>
+#include <utility>
 
 #include "model/airframe.h"
 #include "model/mixer.h"

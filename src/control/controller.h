@@ -2,9 +2,8 @@
 // The attitude controller: PD (paper eq. 18) with optional AFC (eqs. 19-23, or the torque form), mixed to
 // rotor speeds. It sees measurements and the speeds the rotors applied; it knows nothing of any plant.
 
-#include <utility>
-
 #include <Eigen/Core>
+#include <utility>
 
 #include "control/afc.h"
 #include "control/pd.h"
@@ -39,11 +38,11 @@ struct ControllerConfig {
 
 /// What one control update commands.
 struct ControlOutput {
-  Wrench cmd;                              ///< thrust [N] and body torques [N m] given to the mixer
-  RotorSpeeds w_radps{};                   ///< rotor speeds after mixing, AFC increments and clamps [rad/s]
-  Eigen::Vector2d w_afc_radps{0.0, 0.0};   ///< paper-form AFC increment, roll and pitch [rad/s]; 0 otherwise
-  Eigen::Vector2d tau_est_B{0.0, 0.0};     ///< AFC's estimated disturbance torque, x and y [N m]; 0 without AFC
-  bool saturated = false;                  ///< a rotor speed was clamped
+  Wrench cmd;                             ///< thrust [N] and body torques [N m] given to the mixer
+  RotorSpeeds w_radps{};                  ///< rotor speeds after mixing, AFC increments and clamps [rad/s]
+  Eigen::Vector2d w_afc_radps{0.0, 0.0};  ///< paper-form AFC increment, roll and pitch [rad/s]; 0 otherwise
+  Eigen::Vector2d tau_est_B{0.0, 0.0};    ///< AFC's estimated disturbance torque, x and y [N m]; 0 without AFC
+  bool saturated = false;                 ///< a rotor speed was clamped
 };
 
 class AttitudeController {

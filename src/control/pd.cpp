@@ -9,8 +9,7 @@ Eigen::Vector3d PdTorque(const PdGains& g, const Measurement& m, const Reference
   const double e_roll = r.attitude.roll_rad - m.attitude.roll_rad;
   const double e_pitch = r.attitude.pitch_rad - m.attitude.pitch_rad;
   const double e_yaw = WrapAngle(r.attitude.yaw_rad - m.attitude.yaw_rad);
-  return {g.roll.kp * e_roll - g.roll.kd * m.w_WB_B.x(),
-          g.pitch.kp * e_pitch - g.pitch.kd * m.w_WB_B.y(),
+  return {g.roll.kp * e_roll - g.roll.kd * m.w_WB_B.x(), g.pitch.kp * e_pitch - g.pitch.kd * m.w_WB_B.y(),
           g.yaw.kp * e_yaw - g.yaw.kd * m.w_WB_B.z()};
 }
 

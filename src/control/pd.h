@@ -30,16 +30,16 @@ struct PdGains {
 
 /// What the controller measures.
 struct Measurement {
-  Euler attitude;                          ///< [rad]
-  Eigen::Vector3d w_WB_B{0.0, 0.0, 0.0};   ///< body rates p, q, r [rad/s]
-  double z_m = 0.0;                        ///< altitude [m]
-  double vz_mps = 0.0;                     ///< climb rate [m/s]
+  Euler attitude;                         ///< [rad]
+  Eigen::Vector3d w_WB_B{0.0, 0.0, 0.0};  ///< body rates p, q, r [rad/s]
+  double z_m = 0.0;                       ///< altitude [m]
+  double vz_mps = 0.0;                    ///< climb rate [m/s]
 };
 
 /// The reference: attitude and altitude.
 struct Reference {
-  Euler attitude;   ///< [rad]
-  double z_m = 0.0; ///< [m]
+  Euler attitude;    ///< [rad]
+  double z_m = 0.0;  ///< [m]
 };
 
 /// Body torques of PD on the error e = ref - measured, derivative on the body rate.

@@ -1,10 +1,10 @@
 #include "io/csv.h"
 
+#include <fmt/format.h>
+
 #include <charconv>
 #include <cstring>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 namespace xquad {
 namespace {
@@ -15,12 +15,33 @@ constexpr size_t kMaxRowBytes = 64 * 32;  // 32 columns at most 24 chars each, w
 }  // namespace
 
 const std::vector<std::string>& TimeseriesColumns() {
-  static const std::vector<std::string> columns = {
-      "t_s",         "roll_rad",    "pitch_rad",   "yaw_rad",     "p_radps",     "q_radps",
-      "r_radps",     "x_m",         "y_m",         "z_m",         "w1_radps",    "w2_radps",
-      "w3_radps",    "w4_radps",    "dist_N",      "u1_cmd_N",    "tau_x_cmd_Nm", "tau_y_cmd_Nm",
-      "tau_z_cmd_Nm", "tau_dist_x_Nm", "tau_dist_y_Nm", "tau_dist_z_Nm", "saturated",
-      "w_afc_roll_radps", "w_afc_pitch_radps", "tau_est_x_Nm", "tau_est_y_Nm"};
+  static const std::vector<std::string> columns = {"t_s",
+                                                   "roll_rad",
+                                                   "pitch_rad",
+                                                   "yaw_rad",
+                                                   "p_radps",
+                                                   "q_radps",
+                                                   "r_radps",
+                                                   "x_m",
+                                                   "y_m",
+                                                   "z_m",
+                                                   "w1_radps",
+                                                   "w2_radps",
+                                                   "w3_radps",
+                                                   "w4_radps",
+                                                   "dist_N",
+                                                   "u1_cmd_N",
+                                                   "tau_x_cmd_Nm",
+                                                   "tau_y_cmd_Nm",
+                                                   "tau_z_cmd_Nm",
+                                                   "tau_dist_x_Nm",
+                                                   "tau_dist_y_Nm",
+                                                   "tau_dist_z_Nm",
+                                                   "saturated",
+                                                   "w_afc_roll_radps",
+                                                   "w_afc_pitch_radps",
+                                                   "tau_est_x_Nm",
+                                                   "tau_est_y_Nm"};
   return columns;
 }
 

@@ -1,9 +1,9 @@
 #include "io/gnuplot.h"
 
+#include <fmt/format.h>
+
 #include <cstdio>
 #include <cstdlib>
-
-#include <fmt/format.h>
 
 namespace xquad {
 namespace {

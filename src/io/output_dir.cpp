@@ -1,11 +1,10 @@
 #include "io/output_dir.h"
 
-#include <filesystem>
-#include <system_error>
-
+#include <fmt/format.h>
 #include <unistd.h>
 
-#include <fmt/format.h>
+#include <filesystem>
+#include <system_error>
 
 #include "scenario/input_error.h"
 

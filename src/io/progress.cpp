@@ -1,12 +1,11 @@
 #include "io/progress.h"
 
+#include <fmt/format.h>
+#include <unistd.h>
+
 #include <csignal>
 #include <cstdio>
 #include <utility>
-
-#include <unistd.h>
-
-#include <fmt/format.h>
 
 namespace xquad {
 namespace {

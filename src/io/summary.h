@@ -1,10 +1,9 @@
 #pragma once
 // summary.json of one run (SPEC §8).
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "scenario/scenario.h"
 #include "sim/simulation.h"

@@ -17,8 +17,6 @@ Eigen::Matrix3d InertiaMatrix(const Airframe& a) {
   return Eigen::Vector3d(a.inertia_kgm2[0], a.inertia_kgm2[1], a.inertia_kgm2[2]).asDiagonal();
 }
 
-double HoverSpeedRadps(const Airframe& a) {
-  return std::sqrt(a.mass_kg * a.gravity_mps2 / (4.0 * a.kt_Ns2));
-}
+double HoverSpeedRadps(const Airframe& a) { return std::sqrt(a.mass_kg * a.gravity_mps2 / (4.0 * a.kt_Ns2)); }
 
 }  // namespace xquad

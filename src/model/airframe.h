@@ -1,10 +1,9 @@
 #pragma once
 // The airframe: constant physical parameters of the x-quad (SPEC §1-§2, paper Table 1).
 
+#include <Eigen/Core>
 #include <array>
 #include <string>
-
-#include <Eigen/Core>
 
 namespace xquad {
 
@@ -12,14 +11,14 @@ inline constexpr int kRotorCount = 4;
 
 /// Physical parameters of one x-configuration airframe. SI units throughout.
 struct Airframe {
-  double mass_kg = 1.05;                                 ///< total mass [kg]
-  double arm_m = 0.270;                                  ///< hub-to-rotor distance L [m]
-  double kt_Ns2 = 3.122e-6;                              ///< thrust coefficient: F = kt w² [N s²]
-  double kd_Nms2 = 1.759e-8;                             ///< drag coefficient: Q = kd w² [N m s²]
+  double mass_kg = 1.05;                                    ///< total mass [kg]
+  double arm_m = 0.270;                                     ///< hub-to-rotor distance L [m]
+  double kt_Ns2 = 3.122e-6;                                 ///< thrust coefficient: F = kt w² [N s²]
+  double kd_Nms2 = 1.759e-8;                                ///< drag coefficient: Q = kd w² [N m s²]
   std::array<double, 3> inertia_kgm2{0.012, 0.012, 0.048};  ///< principal inertia Ixx, Iyy, Izz [kg m²]
-  double gravity_mps2 = 9.81;                            ///< g [m/s²], world gravity is (0, 0, -g)
-  double w_max_radps = 0.0;                              ///< rotor speed limit [rad/s]; 0 = none
-  double tau_motor_s = 0.0;                              ///< first-order motor lag [s]; 0 = ideal
+  double gravity_mps2 = 9.81;                               ///< g [m/s²], world gravity is (0, 0, -g)
+  double w_max_radps = 0.0;                                 ///< rotor speed limit [rad/s]; 0 = none
+  double tau_motor_s = 0.0;                                 ///< first-order motor lag [s]; 0 = ideal
 
   template <class Self, class F>
   static void Fields(Self& s, F&& f) {

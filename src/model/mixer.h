@@ -1,9 +1,8 @@
 #pragma once
 // Allocation (rotor speeds² -> thrust and body torques, SPEC §2 / paper eq. 9) and its inverse, the mixer.
 
-#include <array>
-
 #include <Eigen/Core>
+#include <array>
 
 #include "model/airframe.h"
 
@@ -11,8 +10,8 @@ namespace xquad {
 
 /// Collective thrust and body torques, body frame FLU.
 struct Wrench {
-  double u1_N = 0.0;                       ///< total thrust along body +z [N]
-  Eigen::Vector3d tau_B{0.0, 0.0, 0.0};    ///< torque about body x, y, z [N m]
+  double u1_N = 0.0;                     ///< total thrust along body +z [N]
+  Eigen::Vector3d tau_B{0.0, 0.0, 0.0};  ///< torque about body x, y, z [N m]
 };
 
 /// Rotor speeds of the four rotors, 1..4 in SPEC §1 order [rad/s].

@@ -1,10 +1,10 @@
 #include "paper/paper_figures.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <filesystem>
 #include <limits>
-
-#include <fmt/format.h>
 
 #include "io/csv.h"
 #include "io/gnuplot.h"
@@ -15,7 +15,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr long long kTraceEvery = 5;                  // figure samples every 5 ms at dt = 1 ms: 3001 points
+constexpr long long kTraceEvery = 5;                   // figure samples every 5 ms at dt = 1 ms: 3001 points
 constexpr double kZoomFrom_s = 5.0, kZoomTo_s = 5.05;  // 50 steps of w_afc, enough to see it flip every step
 
 struct FigureInfo {
@@ -39,7 +39,8 @@ std::string TraceCsv(const std::vector<std::string>& names, const std::vector<co
                      const std::vector<const std::vector<double>*>& y) {
   std::string text = fmt::format("# t_s,{}\n", fmt::join(names, ","));
   size_t longest = 0;
-  for (size_t j = 1; j < t.size(); ++j) if (t[j]->size() > t[longest]->size()) longest = j;
+  for (size_t j = 1; j < t.size(); ++j)
+    if (t[j]->size() > t[longest]->size()) longest = j;
   for (size_t i = 0; i < t[longest]->size(); ++i) {
     text += FormatShortest((*t[longest])[i]);
     for (const auto* col : y) text += "," + FormatShortest(At(*col, i));
@@ -132,11 +133,12 @@ void WritePaperFigures(const std::vector<PaperRun>& runs, const std::vector<Pape
       const std::string stem = "fig_afc_chatter";
       WriteTextFile((base / (stem + "_w.csv")).string(), TraceCsv(names, zt, zw));
       WriteTextFile((base / (stem + "_yaw.csv")).string(), TraceCsv(names, t, yaw));
-      std::string gp = fmt::format(fmt::runtime(kPreamble), fmt::arg("gp", stem + ".gp"), fmt::arg("png", stem + ".png"),
-                                   fmt::arg("size", "960,820"));
-      gp += "set multiplot layout 2,1 title 'Paper-form AFC under the sine disturbance: the literal eqs. 19-23 chatter'\n"
-            "set title 'w_afc (roll) at every control step, 5.00-5.05 s'\nset xlabel 'Time (s)'\n"
-            "set ylabel 'w_afc roll (rad/s)'\nset key top right\n";
+      std::string gp = fmt::format(fmt::runtime(kPreamble), fmt::arg("gp", stem + ".gp"),
+                                   fmt::arg("png", stem + ".png"), fmt::arg("size", "960,820"));
+      gp +=
+          "set multiplot layout 2,1 title 'Paper-form AFC under the sine disturbance: the literal eqs. 19-23 chatter'\n"
+          "set title 'w_afc (roll) at every control step, 5.00-5.05 s'\nset xlabel 'Time (s)'\n"
+          "set ylabel 'w_afc roll (rad/s)'\nset key top right\n";
       gp += "plot " + PlotLines(stem + "_w.csv", names, "linespoints pt 7 ps 0.5");
       gp += "set title 'Yaw over the run (PD alone keeps yaw at 0)'\nset ylabel 'Yaw (rad)'\nset key top left\n";
       gp += "plot " + PlotLines(stem + "_yaw.csv", names, "lines lw 1.5");

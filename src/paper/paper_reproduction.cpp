@@ -1,11 +1,11 @@
 #include "paper/paper_reproduction.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 #include "io/csv.h"
 #include "io/output_dir.h"
@@ -76,8 +76,8 @@ ClaimCheck AfcBeatsPd(const Results& res) {
   }
   std::string evidence = fmt::format("{} of 12 pairs better in both", wins);
   if (!fails.empty()) evidence += fmt::format("; not: {}", fmt::join(fails, "; "));
-  return {"PDAFC beats PD in every case (lower max and lower RMS roll error, 4 disturbances x 3 Csens)",
-          fails.empty(), evidence};
+  return {"PDAFC beats PD in every case (lower max and lower RMS roll error, 4 disturbances x 3 Csens)", fails.empty(),
+          evidence};
 }
 
 // Csens 0.15 is the best of the three for the constant case (lowest RMS).
@@ -88,7 +88,10 @@ ClaimCheck Csens015BestUnderConstant(const Results& res) {
   for (const char* cs : kCsens) {
     const double rms = res.At("constant", fmt::format("PDAFC {}", cs)).roll.rms_error_rad;
     values.push_back(fmt::format("{} -> {}", cs, Short(rms)));
-    if (best.empty() || rms < best_rms) { best = cs; best_rms = rms; }
+    if (best.empty() || rms < best_rms) {
+      best = cs;
+      best_rms = rms;
+    }
   }
   return {"Csens 0.15 is the best of the three for the constant disturbance (lowest RMS)", best == "0.15",
           fmt::format("RMS by Csens: {}; best {}", fmt::join(values, ", "), best)};
@@ -111,7 +114,10 @@ ClaimCheck Csens018LowestRms(const Results& res, const std::string& disturbance)
   double best_rms = 0.0;
   for (const char* label : {"PD", "PDAFC 0.13", "PDAFC 0.15", "PDAFC 0.18"}) {
     const double rms = res.At(disturbance, label).roll.rms_error_rad;
-    if (best.empty() || rms < best_rms) { best = label; best_rms = rms; }
+    if (best.empty() || rms < best_rms) {
+      best = label;
+      best_rms = rms;
+    }
   }
   return {fmt::format("PDAFC 0.18 gives the lowest RMS roll error under the {} disturbance", disturbance),
           best == "PDAFC 0.18",
@@ -139,8 +145,8 @@ std::vector<PaperRun> PaperRuns() {
       afc.afc_form = "paper";
       afc.csens = kCsens[c];
       afc.label = fmt::format("PDAFC {}", kCsens[c]);
-      afc.overrides = {{"controller.type", "pd_afc"}, {"controller.afc.form", "paper"},
-                       {"controller.afc.csens", kCsens[c]}};
+      afc.overrides = {
+          {"controller.type", "pd_afc"}, {"controller.afc.form", "paper"}, {"controller.afc.csens", kCsens[c]}};
       afc.paper_max_abs_error_rad = kPaperNumbers[d][c + 1].max_rad;
       afc.paper_rms_error_rad = kPaperNumbers[d][c + 1].rms_rad;
       runs.push_back(afc);
@@ -152,8 +158,7 @@ std::vector<PaperRun> PaperRuns() {
     torque.afc_form = "torque";
     torque.afc_gain = "1";
     torque.label = "AFC torque, gain 1";
-    torque.overrides = {{"controller.type", "pd_afc"}, {"controller.afc.form", "torque"},
-                        {"controller.afc.gain", "1"}};
+    torque.overrides = {{"controller.type", "pd_afc"}, {"controller.afc.form", "torque"}, {"controller.afc.gain", "1"}};
     runs.push_back(torque);
   }
   return runs;
@@ -223,25 +228,26 @@ std::string PaperTableMarkdown(const std::vector<PaperRun>& runs, const std::vec
   table("Max |roll error| (rad)", [&](const PaperRun& p, const RunResult& r) {
     return versus(r.roll.max_abs_error_rad, p.paper_max_abs_error_rad, r);
   });
-  table("RMS roll error (rad)", [&](const PaperRun& p, const RunResult& r) {
-    return versus(r.roll.rms_error_rad, p.paper_rms_error_rad, r);
-  });
+  table("RMS roll error (rad)",
+        [&](const PaperRun& p, const RunResult& r) { return versus(r.roll.rms_error_rad, p.paper_rms_error_rad, r); });
   // Our extra numbers: steady error, settling, yaw drift (the paper form's chatter drives yaw).
-  table("Ours only: steady-state roll error (rad, mean of the last second) / settling time (s, |e| <= 0.01 rad)"
-        " / max |yaw error| (rad)",
-        [](const PaperRun&, const RunResult& r) {
-          return fmt::format("{} / {} / {}", Short(r.roll.steady_state_error_rad.value_or(0.0)),
-                             r.roll.settling_time_s ? Short(*r.roll.settling_time_s) : std::string("never"),
-                             Short(r.yaw.max_abs_error_rad));
-        });
+  table(
+      "Ours only: steady-state roll error (rad, mean of the last second) / settling time (s, |e| <= 0.01 rad)"
+      " / max |yaw error| (rad)",
+      [](const PaperRun&, const RunResult& r) {
+        return fmt::format("{} / {} / {}", Short(r.roll.steady_state_error_rad.value_or(0.0)),
+                           r.roll.settling_time_s ? Short(*r.roll.settling_time_s) : std::string("never"),
+                           Short(r.yaw.max_abs_error_rad));
+      });
 
   md += "\n## The paper's claims, in our runs\n\n";
   for (const ClaimCheck& c : CheckClaims(runs, out)) {
     md += fmt::format("- {}: **{}**. {}.\n", c.claim, c.holds ? "holds" : "does not hold", c.evidence);
   }
-  md += "\nFigures: fig_constant.png, fig_sine.png, fig_sawtooth.png, fig_square.png (paper Figs. 7-10),\n"
-        "fig_afc_chatter.png (the paper form's w_afc and the yaw drift it drives). Each has its data (.csv) and\n"
-        "gnuplot script (.gp) beside it.\n";
+  md +=
+      "\nFigures: fig_constant.png, fig_sine.png, fig_sawtooth.png, fig_square.png (paper Figs. 7-10),\n"
+      "fig_afc_chatter.png (the paper form's w_afc and the yaw drift it drives). Each has its data (.csv) and\n"
+      "gnuplot script (.gp) beside it.\n";
   return md;
 }
 

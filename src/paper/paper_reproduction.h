@@ -62,9 +62,9 @@ std::string PaperTableMarkdown(const std::vector<PaperRun>& runs, const std::vec
 
 struct PaperOptions {
   std::string out_dir = "results/paper";
-  int jobs = 1;           ///< runs at once; never changes an output byte
-  bool progress = true;   ///< a progress line on stderr
-  bool figures = true;    ///< draw the PNGs with gnuplot (scripts and data are written either way)
+  int jobs = 1;          ///< runs at once; never changes an output byte
+  bool progress = true;  ///< a progress line on stderr
+  bool figures = true;   ///< draw the PNGs with gnuplot (scripts and data are written either way)
 };
 
 /// Summary of a reproduction.

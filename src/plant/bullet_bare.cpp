@@ -4,10 +4,7 @@
 #include "plant/rotor_wrench.h"
 
 namespace xquad {
-namespace {
-
-
-}  // namespace
+namespace {}  // namespace
 
 RigidState RunBareBulletSteps(const Airframe& a, const PlantInput& in, double dt_s, long long steps) {
   // The world of BulletPlant, built the same way (bullet_plant.cpp).
@@ -31,7 +28,7 @@ RigidState RunBareBulletSteps(const Airframe& a, const PlantInput& in, double dt
 
   // The input is constant: body-frame loads once, in the order BulletPlant::Step sums them.
   btVector3 F_B[kRotorCount], p_BRi_B[kRotorCount];  // thrust [N], arm [m], per rotor
-  double q_drag_B = 0.0;                               // summed drag torque about body z [N m]
+  double q_drag_B = 0.0;                             // summed drag torque about body z [N m]
   for (int i = 0; i < kRotorCount; ++i) {
     F_B[i] = btVector3(0.0, 0.0, RotorThrustN(a, in.w_radps[i]));
     p_BRi_B[i] = ToBt(RotorPosition_B(a, i));

@@ -4,10 +4,7 @@
 #include "plant/rotor_wrench.h"
 
 namespace xquad {
-namespace {
-
-
-}  // namespace
+namespace {}  // namespace
 
 // Everything Bullet, owned here; destroyed in reverse order of construction.
 struct BulletPlant::World {

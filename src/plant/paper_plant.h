@@ -20,10 +20,10 @@ class PaperPlant final : public Plant {
 
   /// The integrated state (roll, pitch, yaw, their rates, position, velocity).
   struct EulerState {
-    Eigen::Vector3d rpy_rad{0.0, 0.0, 0.0};      ///< roll, pitch, yaw; yaw not wrapped [rad]
+    Eigen::Vector3d rpy_rad{0.0, 0.0, 0.0};        ///< roll, pitch, yaw; yaw not wrapped [rad]
     Eigen::Vector3d rpy_dot_radps{0.0, 0.0, 0.0};  ///< their rates [rad/s]
-    Eigen::Vector3d p_WB_W{0.0, 0.0, 0.0};       ///< position [m]
-    Eigen::Vector3d v_WB_W{0.0, 0.0, 0.0};       ///< velocity [m/s]
+    Eigen::Vector3d p_WB_W{0.0, 0.0, 0.0};         ///< position [m]
+    Eigen::Vector3d v_WB_W{0.0, 0.0, 0.0};         ///< velocity [m/s]
   };
 
  private:

@@ -1,11 +1,10 @@
 #pragma once
 // The plant interface: one rigid airframe, advanced by fixed steps. Control never sees what is behind it.
 
-#include <memory>
-#include <string>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <memory>
+#include <string>
 
 #include "model/airframe.h"
 #include "model/mixer.h"
@@ -14,10 +13,10 @@ namespace xquad {
 
 /// State of the rigid body B in the world W (z up).
 struct RigidState {
-  Eigen::Vector3d p_WB_W{0.0, 0.0, 0.0};  ///< position of the centre of mass [m]
-  Eigen::Vector3d v_WB_W{0.0, 0.0, 0.0};  ///< linear velocity [m/s]
+  Eigen::Vector3d p_WB_W{0.0, 0.0, 0.0};                     ///< position of the centre of mass [m]
+  Eigen::Vector3d v_WB_W{0.0, 0.0, 0.0};                     ///< linear velocity [m/s]
   Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();  ///< attitude R_WB
-  Eigen::Vector3d w_WB_B{0.0, 0.0, 0.0};  ///< body rates p, q, r [rad/s]
+  Eigen::Vector3d w_WB_B{0.0, 0.0, 0.0};                     ///< body rates p, q, r [rad/s]
 };
 
 /// Frame in which the disturbance force is fixed.
@@ -25,10 +24,10 @@ enum class ForceFrame { kWorld, kBody };
 
 /// What acts on the body over one step, held constant over it.
 struct PlantInput {
-  RotorSpeeds w_radps{};                   ///< applied rotor speeds [rad/s]
-  Eigen::Vector3d f_dist{0.0, 0.0, 0.0};   ///< disturbance force, in `dist_frame` [N]
+  RotorSpeeds w_radps{};                  ///< applied rotor speeds [rad/s]
+  Eigen::Vector3d f_dist{0.0, 0.0, 0.0};  ///< disturbance force, in `dist_frame` [N]
   ForceFrame dist_frame = ForceFrame::kWorld;
-  Eigen::Vector3d p_dist_B{0.0, 0.0, 0.0}; ///< point where it acts, body frame [m]
+  Eigen::Vector3d p_dist_B{0.0, 0.0, 0.0};  ///< point where it acts, body frame [m]
 };
 
 /// How translation is treated (SPEC §4).

@@ -8,10 +8,10 @@ namespace {
 
 // Time derivative of a RigidState; the quaternion's as raw coefficients (x, y, z, w).
 struct Derivative {
-  Eigen::Vector3d p_dot{0.0, 0.0, 0.0};  // [m/s]
-  Eigen::Vector3d v_dot{0.0, 0.0, 0.0};  // [m/s²]
+  Eigen::Vector3d p_dot{0.0, 0.0, 0.0};       // [m/s]
+  Eigen::Vector3d v_dot{0.0, 0.0, 0.0};       // [m/s²]
   Eigen::Vector4d q_dot{0.0, 0.0, 0.0, 0.0};  // [1/s]
-  Eigen::Vector3d w_dot{0.0, 0.0, 0.0};  // [rad/s²]
+  Eigen::Vector3d w_dot{0.0, 0.0, 0.0};       // [rad/s²]
 };
 
 // x + h·d, the quaternion left unnormalised (RK4 stages are not rotations).

@@ -4,9 +4,7 @@ namespace xquad {
 
 double RotorThrustN(const Airframe& a, double w) { return a.kt_Ns2 * w * w; }
 
-double RotorDragTorqueNm(const Airframe& a, int i, double w) {
-  return -RotorSpinSign(i) * a.kd_Nms2 * w * w;
-}
+double RotorDragTorqueNm(const Airframe& a, int i, double w) { return -RotorSpinSign(i) * a.kd_Nms2 * w * w; }
 
 Eigen::Vector3d DisturbanceForce_W(const PlantInput& in, const Eigen::Matrix3d& R_WB) {
   return in.dist_frame == ForceFrame::kWorld ? in.f_dist : Eigen::Vector3d(R_WB * in.f_dist);

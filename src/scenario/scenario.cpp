@@ -1,13 +1,13 @@
 #include "scenario/scenario.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <limits>
 #include <type_traits>
-
-#include <fmt/format.h>
 
 #include "scenario/input_error.h"
 #include "scenario/suggest.h"
@@ -19,7 +19,8 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
-constexpr const char* kDefaultScenario = R"(# Embedded default: the paper's sine case under PDAFC, Csens 0.18, paper form (SPEC §8).
+constexpr const char* kDefaultScenario =
+    R"(# Embedded default: the paper's sine case under PDAFC, Csens 0.18, paper form (SPEC §8).
 name: default
 duration_s: 15
 model: tamami2014.yaml
@@ -132,10 +133,13 @@ Json Encode(int v) { return v; }
 Json Encode(std::uint64_t v) { return v; }
 Json Encode(const std::string& v) { return v; }
 template <size_t N>
-Json Encode(const std::array<double, N>& v) { return Json(v); }
+Json Encode(const std::array<double, N>& v) {
+  return Json(v);
+}
 template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
 Json Encode(E v) {
-  for (const auto& [value, name] : EnumNames(E{})) if (value == v) return name;
+  for (const auto& [value, name] : EnumNames(E{}))
+    if (value == v) return name;
   return nullptr;
 }
 template <class S, std::enable_if_t<std::is_class_v<S>, int> = 0>
@@ -172,8 +176,8 @@ std::string ExpandModel(YamlTree* tree) {
   }
   const std::string path = ResolveModelPath(m.Scalar(), base_dir);
   if (!fs::is_regular_file(path)) {
-    throw InputError(fmt::format("error: {}: model: no model file '{}' (looked beside the scenario and in {})",
-                                 where, m.Scalar(), XQUAD_MODELS_DIR));
+    throw InputError(fmt::format("error: {}: model: no model file '{}' (looked beside the scenario and in {})", where,
+                                 m.Scalar(), XQUAD_MODELS_DIR));
   }
   tree->Graft("model", YamlTree::LoadFile(path));
   return path;
@@ -186,21 +190,24 @@ void Validate(const Scenario& s, const Decoder& d) {
   auto non_negative = [&](double v, const std::string& path) {
     if (!(v >= 0.0)) d.Fail(path, fmt::format("must be >= 0 (got {})", v));
   };
-  const bool plain_name = !s.name.empty() && s.name != "." && s.name != ".." &&
-                          std::all_of(s.name.begin(), s.name.end(), [](char c) {
-                            return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
-                          });
-  if (!plain_name) d.Fail("name", fmt::format("must be a folder name of letters, digits, '_', '-' and '.' (got '{}')", s.name));
+  const bool plain_name =
+      !s.name.empty() && s.name != "." && s.name != ".." && std::all_of(s.name.begin(), s.name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+      });
+  if (!plain_name)
+    d.Fail("name", fmt::format("must be a folder name of letters, digits, '_', '-' and '.' (got '{}')", s.name));
   positive(s.duration_s, "duration_s");
   positive(s.physics.dt_s, "physics.dt_s");
   if (s.physics.dt_s > s.duration_s) d.Fail("physics.dt_s", "must not exceed duration_s");
   const double steps = s.duration_s / s.physics.dt_s;
   if (std::abs(steps - std::round(steps)) > 1e-6) {  // absolute, in steps: 1e-6 allows only rounding
     d.Fail("duration_s", fmt::format("must be a whole number of physics steps: duration_s / physics.dt_s = {} "
-                                     "(physics.dt_s = {} from {})", steps, s.physics.dt_s, d.Where("physics.dt_s")));
+                                     "(physics.dt_s = {} from {})",
+                                     steps, s.physics.dt_s, d.Where("physics.dt_s")));
   }
   // The metrics keep every step's error (24 bytes a step): 1e8 steps is 2.4 GB, a day of flight at 1 ms.
-  if (steps > 1e8) d.Fail("duration_s", fmt::format("{} physics steps; at most 1e8 (raise dt_s or shorten the run)", steps));
+  if (steps > 1e8)
+    d.Fail("duration_s", fmt::format("{} physics steps; at most 1e8 (raise dt_s or shorten the run)", steps));
   positive(s.model.mass_kg, "model.mass_kg");
   positive(s.model.arm_m, "model.arm_m");
   positive(s.model.kt_Ns2, "model.kt_Ns2");
@@ -214,7 +221,8 @@ void Validate(const Scenario& s, const Decoder& d) {
     const double period_steps = 1.0 / (s.controller.rate_Hz * s.physics.dt_s);
     if (period_steps < 1.0 - 1e-9 || std::abs(period_steps - std::round(period_steps)) > 1e-6) {
       d.Fail("controller.rate_Hz", fmt::format("must be the physics rate 1/dt_s = {} Hz divided by a whole number "
-                                               "(got {} steps per update)", 1.0 / s.physics.dt_s, period_steps));
+                                               "(got {} steps per update)",
+                                               1.0 / s.physics.dt_s, period_steps));
     }
   }
   const AfcConfig& afc = s.controller.afc;
@@ -265,9 +273,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<Override>& over
   return s;
 }
 
-nlohmann::ordered_json ScenarioToJson(const Scenario& s) {
-  return Encode(s);
-}
+nlohmann::ordered_json ScenarioToJson(const Scenario& s) { return Encode(s); }
 
 long long StepCount(const Scenario& s) { return std::llround(s.duration_s / s.physics.dt_s); }
 

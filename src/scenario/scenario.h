@@ -3,11 +3,10 @@
 // Decoded from YAML with every key checked; written back out, resolved, with every result.
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "control/afc.h"
 #include "control/controller.h"
@@ -27,7 +26,7 @@ constexpr const auto& EnumNames(Translation) { return kTranslationNames; }
 
 struct PhysicsConfig {
   PlantKind plant = PlantKind::kBullet;
-  double dt_s = 0.001;                           ///< fixed physics step [s]
+  double dt_s = 0.001;  ///< fixed physics step [s]
   Translation translation = Translation::kLocked;
 
   template <class Self, class F>
@@ -38,10 +37,9 @@ struct PhysicsConfig {
   }
 };
 
-
 /// Gyro imperfections, drawn from a std::mt19937_64 seeded by the scenario's seed.
 struct SensorsConfig {
-  double gyro_noise_radps = 0.0;                 ///< white-noise standard deviation per axis [rad/s]
+  double gyro_noise_radps = 0.0;                         ///< white-noise standard deviation per axis [rad/s]
   std::array<double, 3> gyro_bias_radps{0.0, 0.0, 0.0};  ///< constant bias p, q, r [rad/s]
 
   template <class Self, class F>

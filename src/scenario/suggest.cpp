@@ -1,9 +1,9 @@
 #include "scenario/suggest.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <limits>
-
-#include <fmt/format.h>
 
 namespace xquad {
 namespace {
@@ -31,7 +31,10 @@ std::string UnknownKeyMessage(const std::string& key, const std::vector<std::str
   size_t best_d = std::numeric_limits<size_t>::max();
   for (const std::string& k : known) {
     const size_t d = EditDistance(key, k);
-    if (d < best_d) { best_d = d; best = k; }
+    if (d < best_d) {
+      best_d = d;
+      best = k;
+    }
   }
   if (best_d <= std::max<size_t>(2, key.size() / 3)) return fmt::format("unknown key (did you mean '{}'?)", best);
   return fmt::format("unknown key (known here: {})", fmt::join(known, ", "));

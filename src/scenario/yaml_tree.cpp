@@ -1,10 +1,10 @@
 #include "scenario/yaml_tree.h"
 
+#include <fmt/format.h>
+
 #include <fstream>
 #include <sstream>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "scenario/input_error.h"
 
@@ -42,7 +42,8 @@ YamlTree YamlTree::Parse(const std::string& text, const std::string& source) {
   }
   if (t.root_.IsNull()) t.root_ = YAML::Node(YAML::NodeType::Map);
   if (!t.root_.IsMap()) {
-    throw InputError(fmt::format("error: {}: expected a map of keys at the top level", Location(source, t.root_.Mark())));
+    throw InputError(
+        fmt::format("error: {}: expected a map of keys at the top level", Location(source, t.root_.Mark())));
   }
   return t;
 }

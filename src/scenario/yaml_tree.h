@@ -2,10 +2,10 @@
 // A scenario's YAML tree with the source of every part (file:line:col or --set), so that an error
 // anywhere can say where the offending value came from.
 
+#include <yaml-cpp/yaml.h>
+
 #include <map>
 #include <string>
-
-#include <yaml-cpp/yaml.h>
 
 namespace xquad {
 
@@ -36,8 +36,8 @@ class YamlTree {
 
  private:
   struct Source {
-    std::string name;   // a file path, "<embedded default>", "--set", or FILE:LINE:COL of an override
-    bool parsed;        // the nodes were parsed from that source, so their marks locate them in it
+    std::string name;  // a file path, "<embedded default>", "--set", or FILE:LINE:COL of an override
+    bool parsed;       // the nodes were parsed from that source, so their marks locate them in it
   };
   const Source& SourceOf(const std::string& key_path) const;
 

@@ -1,11 +1,11 @@
 #include "sim/simulation.h"
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <cmath>
 #include <random>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "control/controller.h"
 #include "disturbance/disturbance.h"
@@ -61,9 +61,12 @@ RigidState InitialState(const InitialConfig& c) {
 
 const char* RunStatusName(RunStatus s) {
   switch (s) {
-    case RunStatus::kOk: return "ok";
-    case RunStatus::kDiverged: return "diverged";
-    case RunStatus::kInterrupted: return "interrupted";
+    case RunStatus::kOk:
+      return "ok";
+    case RunStatus::kDiverged:
+      return "diverged";
+    case RunStatus::kInterrupted:
+      return "interrupted";
   }
   return "?";
 }

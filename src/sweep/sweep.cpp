@@ -1,5 +1,8 @@
 #include "sweep/sweep.h"
 
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -7,12 +10,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <utility>
-
-#include <fmt/format.h>
-#include <nlohmann/json.hpp>
-#include <yaml-cpp/yaml.h>
 
 #include "io/csv.h"
 #include "io/gnuplot.h"
@@ -39,8 +39,8 @@ std::vector<std::string> SweepMetricColumns() {
   for (const char* a : kAxes) {
     for (const char* m : kAxisMetrics) c.push_back(fmt::format("{}_{}", a, m));
   }
-  for (const char* m : {"rotor_rms_deviation_radps", "saturated_steps", "tau_est_rms_error_x_Nm",
-                        "tau_est_rms_error_y_Nm", "steps"}) {
+  for (const char* m :
+       {"rotor_rms_deviation_radps", "saturated_steps", "tau_est_rms_error_x_Nm", "tau_est_rms_error_y_Nm", "steps"}) {
     c.emplace_back(m);
   }
   return c;
@@ -61,8 +61,8 @@ std::string SweepFingerprint(const std::vector<Scenario>& scenarios) {
 }
 
 // sweep.json: which sweep, which shard, which cases.
-std::string ShardRecord(const std::string& name, const std::string& fingerprint, long long case_count, int k,
-                        int n, const std::vector<long long>& cases) {
+std::string ShardRecord(const std::string& name, const std::string& fingerprint, long long case_count, int k, int n,
+                        const std::vector<long long>& cases) {
   nlohmann::ordered_json j;
   j["sweep"] = name;
   j["fingerprint"] = fingerprint;
@@ -94,7 +94,10 @@ void WritePlot(const Sweep& s, const std::vector<std::string>& rows, const std::
     std::vector<std::string> f;
     size_t start = 0;
     for (size_t i = 0; i <= r.size(); ++i) {
-      if (i == r.size() || r[i] == ',') { f.push_back(r.substr(start, i - start)); start = i + 1; }
+      if (i == r.size() || r[i] == ',') {
+        f.push_back(r.substr(start, i - start));
+        start = i + 1;
+      }
     }
     table.push_back(f);
   }
@@ -105,8 +108,8 @@ void WritePlot(const Sweep& s, const std::vector<std::string>& rows, const std::
   }
   std::string data = fmt::format("# {},{}\n", s.plot.x, fmt::join(s.plot.y, ","));
   for (size_t k = 0; k < series.size(); ++k) {
-    data += fmt::format("{}# {} = {}\n", k == 0 ? "" : "\n\n", s.plot.series.empty() ? "all" : s.plot.series,
-                        series[k]);
+    data +=
+        fmt::format("{}# {} = {}\n", k == 0 ? "" : "\n\n", s.plot.series.empty() ? "all" : s.plot.series, series[k]);
     for (const auto& f : table) {
       if (series_col < columns.size() && f[series_col] != series[k]) continue;
       data += f[x_col];
@@ -201,7 +204,8 @@ std::string ResultsRow(const Sweep& s, long long index, const RunResult& r) {
 
 SweepSummary RunSweep(const Sweep& sweep, const SweepOptions& opt, const std::atomic<int>* stop) {
   const long long n = CaseCount(sweep);
-  if (n > kMaxSweepCases) throw InputError(fmt::format("error: sweep {}: {} cases, more than {}", sweep.name, n, kMaxSweepCases));
+  if (n > kMaxSweepCases)
+    throw InputError(fmt::format("error: sweep {}: {} cases, more than {}", sweep.name, n, kMaxSweepCases));
   std::vector<Scenario> scenarios;
   scenarios.reserve(static_cast<size_t>(n));
   for (long long i = 0; i < n; ++i) {
@@ -242,8 +246,8 @@ SweepSummary RunSweep(const Sweep& sweep, const SweepOptions& opt, const std::at
   for (const std::string& r : rows) csv += r + "\n";
 
   WriteTextFile(out.Staged("results.csv"), csv);
-  WriteTextFile(out.Staged("sweep.json"), ShardRecord(sweep.name, SweepFingerprint(scenarios), n, opt.shard_index,
-                                                      opt.shard_count, cases));
+  WriteTextFile(out.Staged("sweep.json"),
+                ShardRecord(sweep.name, SweepFingerprint(scenarios), n, opt.shard_index, opt.shard_count, cases));
   if (!sweep.plot.x.empty() && opt.shard_count == 1) {
     WritePlot(sweep, rows, fs::path(out.Staged("results.csv")).parent_path().string(), opt.figures);
   }
@@ -254,8 +258,7 @@ SweepSummary RunSweep(const Sweep& sweep, const SweepOptions& opt, const std::at
 std::pair<int, int> ParseShard(const std::string& text) {
   int k = -1, n = 0;
   char slash = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &k, &slash, &n, &extra) != 3 || slash != '/' || n < 1 || k < 0 ||
-      k >= n) {
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &k, &slash, &n, &extra) != 3 || slash != '/' || n < 1 || k < 0 || k >= n) {
     throw InputError(fmt::format("error: --shard: '{}': expected K/N with 0 <= K < N (K counts from 0)", text));
   }
   return {k, n};
@@ -288,8 +291,8 @@ void MergeSweepResults(const std::vector<std::string>& shard_dirs, const std::st
     }
     if (first.is_null()) first = record;
     if (record["fingerprint"] != first["fingerprint"] || record["case_count"] != first["case_count"]) {
-      throw InputError(fmt::format("error: {}: shard {} of sweep '{}' ({}) is not from the same sweep as {} ({})",
-                                   dir, record.value("shard", "?"), record.value("sweep", "?"),
+      throw InputError(fmt::format("error: {}: shard {} of sweep '{}' ({}) is not from the same sweep as {} ({})", dir,
+                                   record.value("shard", "?"), record.value("sweep", "?"),
                                    record["fingerprint"].get<std::string>(), shard_dirs.front(),
                                    first["fingerprint"].get<std::string>()));
     }
@@ -297,7 +300,8 @@ void MergeSweepResults(const std::vector<std::string>& shard_dirs, const std::st
     std::string line;
     std::getline(lines, line);
     if (header.empty()) header = line;
-    if (line != header) throw InputError(fmt::format("error: {}: its columns differ from {}'s", csv_path, shard_dirs.front()));
+    if (line != header)
+      throw InputError(fmt::format("error: {}: its columns differ from {}'s", csv_path, shard_dirs.front()));
     while (std::getline(lines, line)) {
       const long long c = std::atoll(line.substr(0, line.find(',')).c_str());
       if (!rows.emplace(c, line).second) {
@@ -308,7 +312,8 @@ void MergeSweepResults(const std::vector<std::string>& shard_dirs, const std::st
   const long long n = first["case_count"].get<long long>();
   for (long long c = 0; c < n; ++c) {
     if (rows.find(c) == rows.end()) {
-      throw InputError(fmt::format("error: merge: case {} of {} is in none of the folders (is a shard missing?)", c, n));
+      throw InputError(
+          fmt::format("error: merge: case {} of {} is in none of the folders (is a shard missing?)", c, n));
     }
   }
   if (static_cast<long long>(rows.size()) != n) throw InputError("error: merge: case numbers beyond the sweep's cases");

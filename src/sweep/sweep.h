@@ -14,8 +14,8 @@
 //          y: [roll_rms_error_rad, roll_max_abs_error_rad]}  # optional: sweep_plot.{csv,gp,png}
 
 #include <atomic>
-#include <utility>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scenario/scenario.h"
@@ -32,18 +32,18 @@ struct GridAxis {
 
 /// An optional figure of metrics against one grid key, one line per value of another.
 struct SweepPlot {
-  std::string x;                ///< grid key on the x axis
-  std::string series;           ///< grid key whose values make separate lines; empty: one line
-  std::vector<std::string> y;   ///< results.csv metric columns, one panel each
+  std::string x;               ///< grid key on the x axis
+  std::string series;          ///< grid key whose values make separate lines; empty: one line
+  std::vector<std::string> y;  ///< results.csv metric columns, one panel each
 };
 
 /// A decoded sweep file.
 struct Sweep {
   std::string name;
-  std::string base_path;            ///< base scenario, resolved
-  std::vector<Override> set;        ///< fixed overrides, in file order; source: FILE:LINE:COL of the entry
-  std::vector<GridAxis> grid;       ///< in file order; the first varies slowest
-  SweepPlot plot;                   ///< plot.x empty: no figure
+  std::string base_path;       ///< base scenario, resolved
+  std::vector<Override> set;   ///< fixed overrides, in file order; source: FILE:LINE:COL of the entry
+  std::vector<GridAxis> grid;  ///< in file order; the first varies slowest
+  SweepPlot plot;              ///< plot.x empty: no figure
 };
 
 /// More cases than this is taken for a typo ({step: 1e-9}); far above any useful sweep.
@@ -77,7 +77,7 @@ std::vector<std::string> ResultsColumns(const Sweep& s);
 std::string ResultsRow(const Sweep& s, long long index, const RunResult& r);
 
 struct SweepOptions {
-  std::string out_dir;    ///< empty: results/<sweep name>
+  std::string out_dir;  ///< empty: results/<sweep name>
   int jobs = 1;
   bool progress = true;
   bool figures = true;

@@ -2,14 +2,14 @@
 
 // The sweep file: decoding and checking every key of it (SPEC §8's format), with FILE:LINE:COL errors.
 
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <utility>
-
-#include <fmt/format.h>
-#include <yaml-cpp/yaml.h>
 
 #include "io/csv.h"
 #include "scenario/input_error.h"
@@ -109,8 +109,8 @@ class SweepDecoder {
 
   Sweep Decode(const YAML::Node& root, const std::string& path) const {
     if (!root.IsMap()) {
-      throw InputError(fmt::format("error: {}: a sweep file is a map of keys: base (required), set, grid, name, plot",
-                                   Where(root)));
+      throw InputError(
+          fmt::format("error: {}: a sweep file is a map of keys: base (required), set, grid, name, plot", Where(root)));
     }
     const std::vector<Entry> top = Entries(root, "", {"name", "base", "set", "grid", "plot"});
     Sweep s;
@@ -158,7 +158,8 @@ class SweepDecoder {
     for (const Entry& e : Entries(grid, "grid", {})) {
       out.push_back(DecodeAxis(e));
       cases *= static_cast<long long>(out.back().values.size());  // each axis has at most 1e6 + 1 values
-      if (cases > kMaxSweepCases) Fail(e.value, "grid." + e.key, fmt::format("more than {} cases in all", kMaxSweepCases));
+      if (cases > kMaxSweepCases)
+        Fail(e.value, "grid." + e.key, fmt::format("more than {} cases in all", kMaxSweepCases));
     }
     return out;
   }
@@ -212,8 +213,8 @@ class SweepDecoder {
         const std::string& shorter = a.size() <= b.size() ? a : b;
         if (!(Covers(a, b) || Covers(b, a)) || (shorter == "model" && a != b)) continue;
         Fail(keys[j].second, keys[j].first,
-             fmt::format("overlaps {} at {}: {}; give each key once, and no key inside another",
-                         keys[i].first, Where(keys[i].second),
+             fmt::format("overlaps {} at {}: {}; give each key once, and no key inside another", keys[i].first,
+                         Where(keys[i].second),
                          a == b ? "the same key twice" : "one key holds the other, so one would overwrite the other"));
       }
     }

@@ -1,10 +1,10 @@
 #include "validate/validate.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "io/summary.h"
 #include "model/attitude.h"
@@ -14,8 +14,8 @@ namespace {
 
 // One logged step: the true attitude and body rates.
 struct Sample {
-  Eigen::Vector3d rpy_rad;     // roll, pitch, yaw [rad]
-  Eigen::Vector3d w_WB_B;      // [rad/s]
+  Eigen::Vector3d rpy_rad;  // roll, pitch, yaw [rad]
+  Eigen::Vector3d w_WB_B;   // [rad/s]
 };
 
 // Keeps every step of a run.
@@ -63,7 +63,7 @@ double MaxOf(const std::array<double, 3>& v) { return *std::max_element(v.begin(
 
 nlohmann::ordered_json DiffJson(const TrajectoryDiff& d) {
   return {{"roll_rad", d.angle_rad[0]}, {"pitch_rad", d.angle_rad[1]}, {"yaw_rad", d.angle_rad[2]},
-          {"p_radps", d.rate_radps[0]}, {"q_radps", d.rate_radps[1]}, {"r_radps", d.rate_radps[2]}};
+          {"p_radps", d.rate_radps[0]}, {"q_radps", d.rate_radps[1]},  {"r_radps", d.rate_radps[2]}};
 }
 
 std::string DiffRow(const std::string& label, const TrajectoryDiff& d) {
@@ -164,12 +164,9 @@ nlohmann::ordered_json ValidationJson(const Scenario& s, const ValidationResult&
   j["dt_s"] = s.physics.dt_s;
   j["bullet_vs_rigid"] = DiffJson(r.levels[0].bullet_vs_rigid);
   j["paper_vs_rigid"] = DiffJson(r.paper_vs_rigid);
-  j["tolerance"] = {{"angle_rad", r.angle_tol_rad},
-                    {"rate_radps", r.rate_tol_radps},
-                    {"peak_rate_radps", r.peak_rate_radps},
-                    {"peak_angular_accel_radps2", r.peak_accel_radps2},
-                    {"order_min", 1.0 - kOrderBand},
-                    {"order_max", 1.0 + kOrderBand},
+  j["tolerance"] = {{"angle_rad", r.angle_tol_rad},           {"rate_radps", r.rate_tol_radps},
+                    {"peak_rate_radps", r.peak_rate_radps},   {"peak_angular_accel_radps2", r.peak_accel_radps2},
+                    {"order_min", 1.0 - kOrderBand},          {"order_max", 1.0 + kOrderBand},
                     {"rounding_floor_rad", kRoundingFloorRad}};
   j["convergence"] = {{"axis", AxisName(r.axis)},
                       {"axis_peak_rad", r.axis_peak_rad},
@@ -181,8 +178,8 @@ nlohmann::ordered_json ValidationJson(const Scenario& s, const ValidationResult&
 
 std::string ValidationReport(const Scenario& s, const ValidationResult& r) {
   std::string md = fmt::format("# Cross-validation: {}\n\n", s.name);
-  md += fmt::format("dt = {} s, {} s simulated; the axis that moves most is {} (peak {:.4f} rad).\n\n",
-                    s.physics.dt_s, s.duration_s, AxisName(r.axis), r.axis_peak_rad);
+  md += fmt::format("dt = {} s, {} s simulated; the axis that moves most is {} (peak {:.4f} rad).\n\n", s.physics.dt_s,
+                    s.duration_s, AxisName(r.axis), r.axis_peak_rad);
   md += "| max abs difference | roll [rad] | pitch [rad] | yaw [rad] | p [rad/s] | q [rad/s] | r [rad/s] |\n";
   md += "|---|---|---|---|---|---|---|\n";
   md += DiffRow("bullet vs rigid", r.levels[0].bullet_vs_rigid);
@@ -193,8 +190,8 @@ std::string ValidationReport(const Scenario& s, const ValidationResult& r) {
   for (int level = 0; level < 3; ++level) {
     const std::optional<double> p = level > 0 ? r.order[level - 1] : std::nullopt;
     const std::string order = level == 0 ? "" : p ? fmt::format("{:.3f}", *p) : "n/a";
-    md += fmt::format("| {} | {:.3e} | {} |\n", r.levels[level].dt_s,
-                      r.levels[level].bullet_vs_rigid.angle_rad[r.axis], order);
+    md += fmt::format("| {} | {:.3e} | {} |\n", r.levels[level].dt_s, r.levels[level].bullet_vs_rigid.angle_rad[r.axis],
+                      order);
   }
   md += fmt::format(
       "\nTolerance: bullet vs rigid at dt within dt·max|w_B| = {:.3e} rad on every angle and dt·max|dw_B/dt| = "
@@ -206,8 +203,8 @@ std::string ValidationReport(const Scenario& s, const ValidationResult& r) {
   if (r.status != RunStatus::kOk) verdict += fmt::format(" ({}: {})", RunStatusName(r.status), r.message);
   if (!r.within_tolerance) verdict += " - bullet vs rigid beyond its tolerance";
   if (!r.first_order) verdict += " - not first order";
-  if (r.agree_to_rounding) verdict += fmt::format(" - bullet and rigid agree below {} rad: no order to observe",
-                                                  kRoundingFloorRad);
+  if (r.agree_to_rounding)
+    verdict += fmt::format(" - bullet and rigid agree below {} rad: no order to observe", kRoundingFloorRad);
   md += fmt::format("Result: **{}**\n", verdict);
   return md;
 }

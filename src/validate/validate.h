@@ -4,10 +4,9 @@
 
 #include <array>
 #include <atomic>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "scenario/scenario.h"
 #include "sim/simulation.h"
@@ -31,21 +30,21 @@ struct ValidationResult {
   RunStatus status = RunStatus::kOk;  ///< kDiverged or kInterrupted when any of the runs was
   std::string message;                ///< why, when status is not ok
 
-  TrajectoryDiff paper_vs_rigid;              ///< at the scenario's dt
-  std::array<ConvergenceLevel, 3> levels;     ///< dt, dt/2, dt/4; levels[0] is bullet vs rigid at dt
-  int axis = 0;                               ///< 0 roll, 1 pitch, 2 yaw: largest peak |angle| (rigid, dt)
-  double axis_peak_rad = 0.0;                 ///< that peak [rad]
-  std::array<std::optional<double>, 2> order; ///< log2 of successive ratios on `axis`; empty below the floor
+  TrajectoryDiff paper_vs_rigid;               ///< at the scenario's dt
+  std::array<ConvergenceLevel, 3> levels;      ///< dt, dt/2, dt/4; levels[0] is bullet vs rigid at dt
+  int axis = 0;                                ///< 0 roll, 1 pitch, 2 yaw: largest peak |angle| (rigid, dt)
+  double axis_peak_rad = 0.0;                  ///< that peak [rad]
+  std::array<std::optional<double>, 2> order;  ///< log2 of successive ratios on `axis`; empty below the floor
 
-  double peak_rate_radps = 0.0;     ///< max |w_B| of the rigid run at dt [rad/s]
-  double peak_accel_radps2 = 0.0;   ///< max |dw_B/dt| of the rigid run at dt, by differences [rad/s²]
-  double angle_tol_rad = 0.0;       ///< bullet vs rigid limit on every angle at dt [rad]
-  double rate_tol_radps = 0.0;      ///< bullet vs rigid limit on every body rate at dt [rad/s]
+  double peak_rate_radps = 0.0;    ///< max |w_B| of the rigid run at dt [rad/s]
+  double peak_accel_radps2 = 0.0;  ///< max |dw_B/dt| of the rigid run at dt, by differences [rad/s²]
+  double angle_tol_rad = 0.0;      ///< bullet vs rigid limit on every angle at dt [rad]
+  double rate_tol_radps = 0.0;     ///< bullet vs rigid limit on every body rate at dt [rad/s]
 
-  bool agree_to_rounding = false;   ///< bullet vs rigid below the rounding floor: order undefined, not needed
+  bool agree_to_rounding = false;  ///< bullet vs rigid below the rounding floor: order undefined, not needed
   bool within_tolerance = false;
   bool first_order = false;
-  bool passed = false;              ///< status ok, within tolerance and first order
+  bool passed = false;  ///< status ok, within tolerance and first order
 };
 
 /// Difference below which two runs agree to rounding and no order can be observed [rad, or rad/s for rates].
