@@ -93,9 +93,23 @@ target_compile_definitions(xquad_bench PRIVATE XQUAD_SCENARIOS_DIR="${CMAKE_CURR
 target_compile_options(xquad_bench PRIVATE ${XQUAD_WARNINGS})
 target_link_libraries(xquad_bench PUBLIC xquad_core PRIVATE benchmark::benchmark)
 
-add_executable(xquad src/cli/main.cpp)
+# `xquad render`: off-screen OpenGL (OSMesa) frames of logged states, PNG (libpng), H.264 through ffmpeg.
+# Only the executable links it; the core library knows nothing of it.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(PNG REQUIRED)
+add_library(xquad_render
+  render/renderer.cpp     # the OSMesa context and the drawing of one pose
+  render/png.cpp          # PNG files
+  render/ffmpeg_pipe.cpp  # raw RGB frames to ffmpeg
+  render/render_run.cpp   # a run's log to frame times, video.mp4 and frames/
+)
+target_include_directories(xquad_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(xquad_render PRIVATE ${XQUAD_WARNINGS})
+target_link_libraries(xquad_render PUBLIC xquad_core PRIVATE PkgConfig::OSMESA PNG::PNG)
+
+add_executable(xquad src/cli/main.cpp src/cli/render_command.cpp)
 target_compile_options(xquad PRIVATE ${XQUAD_WARNINGS})
-target_link_libraries(xquad PRIVATE xquad_cli xquad_bench CLI11::CLI11)
+target_link_libraries(xquad PRIVATE xquad_cli xquad_bench xquad_render CLI11::CLI11)
 
 option(XQUAD_BUILD_TESTS "Build the GoogleTest suite" ON)
 if(XQUAD_BUILD_TESTS)

@@ -26,6 +26,7 @@ set(XQUAD_TESTS
   parallel_for_test
   summary_test
   bench_test
+  render_test
 )
 foreach(t ${XQUAD_TESTS})
   add_executable(${t} ${t}.cpp)
@@ -37,6 +38,7 @@ endforeach()
 target_link_libraries(step_loop_alloc_test PRIVATE bullet_float64)  # to hook Bullet's allocator
 target_link_libraries(paper_reproduction_test PRIVATE xquad_cli)     # compares with `xquad run`'s RunCommand
 target_link_libraries(bench_test PRIVATE xquad_bench)                # MeasureBench, RunBench
+target_link_libraries(render_test PRIVATE xquad_render)              # Renderer, PNG, frame timing
 
 # CLI smoke tests: the binary itself.
 add_test(NAME cli.help COMMAND xquad --help)
@@ -53,7 +55,11 @@ add_test(NAME cli.validate_sine
 # CLI behaviour: exit codes, nothing written on bad input, determinism, signals (tests/cli_smoke.sh).
 foreach(check bad_input_writes_nothing failed_run_keeps_previous_results same_bytes_twice diverged_exits_3
               interrupt_exits_130 terminate_exits_143
-              validate_exits_1_when_out_of_tolerance validate_bad_input_exits_2_writes_nothing plant_flag_wins_over_set)
+              validate_exits_1_when_out_of_tolerance validate_bad_input_exits_2_writes_nothing plant_flag_wins_over_set
+              run_render_writes_video_and_frames)
   add_test(NAME cli.${check}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_smoke.sh ${check} $<TARGET_FILE:xquad> ${CMAKE_CURRENT_BINARY_DIR}/cli_${check})
 endforeach()
+# `xquad render` of a 1 s run: video.mp4 and the first PNG frame exist and are not empty.
+add_test(NAME cli.render_smoke
+  COMMAND sh -c "rm -rf \"$1\" && \"$0\" run --set duration_s=1 --out \"$1\" -q && \"$0\" render \"$1\" --fps 10 --width 160 --height 120 && test -s \"$1/video.mp4\" && test -s \"$1/frames/frame_00000.png\"" $<TARGET_FILE:xquad> ${CMAKE_CURRENT_BINARY_DIR}/render_smoke)

@@ -69,6 +69,12 @@ case "$check" in
       grep -q '"plant": "paper"' "$work/$d/summary.json" || fail "$d: $(grep '"plant":' "$work/$d/summary.json")"
     done
     ;;
+  run_render_writes_video_and_frames)
+    "$xquad" run --render --set duration_s=1.5 --out "$work/out" -q 2>"$work/err" || fail "exit $?: $(cat "$work/err")"
+    [ -s "$work/out/video.mp4" ] || fail "no video.mp4"
+    [ -s "$work/out/frames/frame_00000.png" ] && [ -s "$work/out/frames/frame_00030.png" ] || fail "frames: $(ls "$work/out/frames")"
+    [ ! -e "$work/out/frames/frame_00060.png" ] || fail "a frame past the 1.5 s run"
+    ;;
   *) fail "unknown check" ;;
 esac
 echo "ok: $check"

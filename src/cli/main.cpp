@@ -9,6 +9,7 @@
 
 #include "bench/bench.h"
 #include "cli/paper_command.h"
+#include "cli/render_command.h"
 #include "cli/run_command.h"
 #include "cli/sweep_command.h"
 #include "cli/validate_command.h"
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   RunOptions run;
+  bool render_after_run = false;
   CLI::App* run_cmd = app.add_subcommand("run", "Run one scenario headless: timeseries.csv and summary.json");
   run_cmd->add_option("scenario", run.scenario_path, "Scenario YAML (default: the embedded paper sine case)")
       ->check(CLI::ExistingFile);
@@ -50,6 +52,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"bullet", "rigid", "paper"}));
   AddSetOption(run_cmd, &run.sets);
   run_cmd->add_flag("-q,--quiet", run.quiet, "No summary line on stderr");
+  run_cmd->add_flag("--render", render_after_run, "Then render the run: video.mp4 and frames/ (as `xquad render`)");
 
   ValidateOptions validate;
   CLI::App* validate_cmd = app.add_subcommand(
@@ -92,6 +95,18 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(1, 100));
 
+  RenderOptions render;
+  CLI::App* render_cmd = app.add_subcommand(
+      "render", "Render a run folder's logged states: video.mp4 (H.264, via ffmpeg) and frames/frame_NNNNN.png");
+  render_cmd->add_option("rundir", render.run_dir, "Result folder of `xquad run` (timeseries.csv, summary.json)")
+      ->required();
+  render_cmd->add_option("--fps", render.fps, "Video frames per simulated second; frame k shows t = k/fps")
+      ->capture_default_str();
+  render_cmd->add_option("--png-every", render.png_every,
+                         "A PNG of every K-th video frame (default: one per simulated second)");
+  render_cmd->add_option("--width", render.width, "Frame width [px], even")->capture_default_str();
+  render_cmd->add_option("--height", render.height, "Frame height [px], even")->capture_default_str();
+
   // CLI11 would say only "A subcommand is required" for `xquad bogus`.
   const auto known = [&](const char* name) {
     for (const CLI::App* sub : app.get_subcommands({})) {
@@ -100,7 +115,9 @@ int main(int argc, char** argv) {
     return false;
   };
   if (argc >= 2 && argv[1][0] != '-' && !known(argv[1])) {
-    std::fprintf(stderr, "error: unknown command '%s' (commands: run, validate, paper, sweep, merge, bench; see --help)\n",
+    std::fprintf(stderr,
+                 "error: unknown command '%s' (commands: run, validate, paper, sweep, merge, bench, render; "
+                 "see --help)\n",
                  argv[1]);
     return kExitBadInput;
   }
@@ -115,12 +132,21 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (run_cmd->parsed()) return RunCommand(run, &g_stop_signal);
+    if (run_cmd->parsed()) {
+      std::string run_dir;
+      const int rc = RunCommand(run, &g_stop_signal, &run_dir);
+      // --render: the frames and video of what was logged, also of a diverged run (up to where it diverged).
+      if (!render_after_run || (rc != kExitOk && rc != kExitDiverged)) return rc;
+      render.run_dir = run_dir;
+      const int render_rc = RenderCommand(render, &g_stop_signal);
+      return render_rc != kExitOk ? render_rc : rc;
+    }
     if (paper_cmd->parsed()) return PaperCommand(paper, &g_stop_signal);
     if (sweep_cmd->parsed()) return SweepCommand(sweep, &g_stop_signal);
     if (validate_cmd->parsed()) return ValidateCommand(validate, &g_stop_signal);
     if (merge_cmd->parsed()) return MergeCommand(merge);
     if (bench_cmd->parsed()) return RunBench(bench, &g_stop_signal);
+    if (render_cmd->parsed()) return RenderCommand(render, &g_stop_signal);
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;

@@ -14,7 +14,7 @@
 
 namespace xquad {
 
-int RunCommand(const RunOptions& opt, const std::atomic<int>* stop) {
+int RunCommand(const RunOptions& opt, const std::atomic<int>* stop, std::string* out_dir_used) {
   std::vector<Override> overrides;
   for (const std::string& text : opt.sets) overrides.push_back(ParseOverride(text));
   if (!opt.plant.empty()) overrides.push_back({"physics.plant", opt.plant, "--plant"});  // last: it wins
@@ -22,6 +22,7 @@ int RunCommand(const RunOptions& opt, const std::atomic<int>* stop) {
   const std::string out_dir =
       opt.out_dir.empty() ? (std::filesystem::path("results") / scenario.name).string() : opt.out_dir;
 
+  if (out_dir_used != nullptr) *out_dir_used = out_dir;
   OutputDir out(out_dir);
   CsvWriter csv(out.Staged("timeseries.csv"));
   const RunResult result = Simulate(scenario, &csv, stop);

@@ -19,6 +19,7 @@ struct RunOptions {
 
 /// Runs one scenario and writes its results; returns the exit code. Throws InputError on bad input,
 /// before anything is written. `stop` holds the number of a caught signal, or 0.
-int RunCommand(const RunOptions& opt, const std::atomic<int>* stop);
+/// `out_dir_used` (optional) receives the result folder, resolved.
+int RunCommand(const RunOptions& opt, const std::atomic<int>* stop, std::string* out_dir_used = nullptr);
 
 }  // namespace xquad

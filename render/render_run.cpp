@@ -1,0 +1,222 @@
+#include "render/render_run.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "io/output_dir.h"
+#include "render/ffmpeg_pipe.h"
+#include "render/png.h"
+#include "scenario/input_error.h"
+
+namespace xquad {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string ReadWholeFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in || fs::is_directory(path))
+    throw InputError(fmt::format("error: {}: cannot read (is this a run folder of `xquad run`?)", path));
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::vector<std::string_view> Split(std::string_view line, char sep) {
+  std::vector<std::string_view> out;
+  size_t start = 0;
+  while (true) {
+    const size_t end = line.find(sep, start);
+    out.push_back(line.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start));
+    if (end == std::string_view::npos) break;
+    start = end + 1;
+  }
+  return out;
+}
+
+bool ParseDouble(std::string_view s, double* v) {
+  while (!s.empty() && (s.back() == '\r' || s.back() == ' ')) s.remove_suffix(1);
+  if (s.empty()) return false;
+  if (s == "nan" || s == "-nan") return *v = std::nan(""), true;
+  if (s == "inf") return *v = HUGE_VAL, true;
+  if (s == "-inf") return *v = -HUGE_VAL, true;
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), *v);
+  return r.ec == std::errc() && r.ptr == s.data() + s.size();
+}
+
+void LoadSummary(const std::string& path, RenderScene* scene, double* hover_radps) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(ReadWholeFile(path));
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(fmt::format("error: {}: not JSON: {}", path, e.what()));
+  }
+  const auto get = [&](const char* section, const char* key) -> const nlohmann::json& {
+    const nlohmann::json* s = j.contains("scenario") ? &j["scenario"] : nullptr;
+    if (s == nullptr || !s->contains(section) || !(*s)[section].contains(key)) {
+      throw InputError(fmt::format("error: {}: scenario.{}.{}: missing", path, section, key));
+    }
+    return (*s)[section][key];
+  };
+  try {
+    scene->arm_m = get("model", "arm_m").get<double>();
+    const auto offset = get("disturbance", "offset_m").get<std::vector<double>>();
+    if (offset.size() != 2)
+      throw InputError(fmt::format("error: {}: scenario.disturbance.offset_m: want [x, y]", path));
+    scene->offset_m = {offset[0], offset[1]};
+    const nlohmann::json& s = j["scenario"];
+    if (s["disturbance"].contains("frame")) scene->force_in_body_frame = s["disturbance"]["frame"] == "body";
+    const nlohmann::json& m = s["model"];
+    if (m.contains("mass_kg") && m.contains("gravity_mps2") && m.contains("kt_Ns2") && m["kt_Ns2"].get<double>() > 0) {
+      *hover_radps =
+          std::sqrt(m["mass_kg"].get<double>() * m["gravity_mps2"].get<double>() / (4.0 * m["kt_Ns2"].get<double>()));
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(fmt::format("error: {}: {}", path, e.what()));
+  }
+  if (!(scene->arm_m > 0.0) || !std::isfinite(scene->arm_m)) {
+    throw InputError(fmt::format("error: {}: scenario.model.arm_m: must be a positive number", path));
+  }
+}
+
+}  // namespace
+
+RunLog LoadRun(const std::string& run_dir) {
+  RunLog log;
+  const std::string csv_path = (fs::path(run_dir) / "timeseries.csv").string();
+  const std::string text = ReadWholeFile(csv_path);
+  std::vector<std::string_view> lines = Split(text, '\n');
+  while (!lines.empty() && (lines.back().empty() || lines.back() == "\r")) lines.pop_back();
+  if (lines.empty()) throw InputError(fmt::format("error: {}: empty (no header)", csv_path));
+
+  static const char* const kNeeded[] = {"t_s", "roll_rad", "pitch_rad", "yaw_rad",  "x_m",      "y_m",
+                                        "z_m", "w1_radps", "w2_radps",  "w3_radps", "w4_radps", "dist_N"};
+  constexpr size_t kNumNeeded = sizeof kNeeded / sizeof kNeeded[0];
+  std::vector<std::string_view> header = Split(lines[0], ',');
+  for (auto& h : header) {
+    while (!h.empty() && (h.back() == '\r' || h.back() == ' ')) h.remove_suffix(1);
+  }
+  size_t col[kNumNeeded];
+  for (size_t k = 0; k < kNumNeeded; ++k) {
+    const auto it = std::find(header.begin(), header.end(), kNeeded[k]);
+    if (it == header.end()) throw InputError(fmt::format("error: {}: missing column '{}'", csv_path, kNeeded[k]));
+    col[k] = static_cast<size_t>(it - header.begin());
+  }
+
+  double v[kNumNeeded];
+  for (size_t li = 1; li < lines.size(); ++li) {
+    const std::vector<std::string_view> cells = Split(lines[li], ',');
+    if (cells.size() != header.size()) {
+      throw InputError(
+          fmt::format("error: {}:{}: {} values, the header has {}", csv_path, li + 1, cells.size(), header.size()));
+    }
+    bool finite = true;
+    for (size_t k = 0; k < kNumNeeded; ++k) {
+      if (!ParseDouble(cells[col[k]], &v[k])) {
+        throw InputError(fmt::format("error: {}:{}: {}: not a number: '{}'", csv_path, li + 1, kNeeded[k],
+                                     std::string(cells[col[k]])));
+      }
+      finite = finite && std::isfinite(v[k]);
+    }
+    if (!finite) break;  // a diverged run: the states up to here are what there is to show
+    if (!log.t_s.empty() && v[0] < log.t_s.back()) {
+      throw InputError(
+          fmt::format("error: {}:{}: t_s goes back in time ({} after {})", csv_path, li + 1, v[0], log.t_s.back()));
+    }
+    RenderPose p;
+    p.attitude = {v[1], v[2], v[3]};
+    p.p_W = Eigen::Vector3d(v[4], v[5], v[6]);
+    p.w_radps = {v[7], v[8], v[9], v[10]};
+    p.dist_N = v[11];
+    log.t_s.push_back(v[0]);
+    log.poses.push_back(p);
+  }
+  if (log.poses.empty()) throw InputError(fmt::format("error: {}: no rows with finite states", csv_path));
+
+  double hover = 0.0;
+  LoadSummary((fs::path(run_dir) / "summary.json").string(), &log.scene, &hover);
+  if (!(hover > 0.0)) {
+    for (double w : log.poses.front().w_radps) hover += w / 4.0;
+  }
+  log.scene.hover_radps = hover > 0.0 && std::isfinite(hover) ? hover : 0.0;
+  double max_dist = 0.0;
+  for (const RenderPose& p : log.poses) max_dist = std::max(max_dist, std::abs(p.dist_N));
+  // 1 m per newton, shortened so that the largest arrow of the run is at most 0.4 m.
+  log.scene.arrow_m_per_N = max_dist > 0.4 ? 0.4 / max_dist : 1.0;
+  const double t0 = log.t_s.front(), span = log.t_s.back() - t0;
+  for (size_t i = 0; i < log.poses.size(); ++i) log.poses[i].progress = span > 0 ? (log.t_s[i] - t0) / span : 1.0;
+  return log;
+}
+
+std::vector<size_t> FrameRows(const std::vector<double>& t_s, double fps) {
+  std::vector<size_t> rows;
+  if (t_s.empty() || !(fps > 0.0)) return rows;
+  const double t0 = t_s.front(), t1 = t_s.back();
+  // Tolerance for a last logged time like 0.9999999999999 that means 1.
+  const double eps = 1e-9 * std::max(1.0, std::abs(t1));
+  const long k_first = static_cast<long>(std::ceil(t0 * fps - eps * fps));
+  const long k_last = static_cast<long>(std::floor((t1 + eps) * fps));
+  for (long k = std::max(0L, k_first); k <= k_last; ++k) {
+    const double t = static_cast<double>(k) / fps;
+    const size_t hi = static_cast<size_t>(std::lower_bound(t_s.begin(), t_s.end(), t) - t_s.begin());
+    size_t best = std::min(hi, t_s.size() - 1);
+    if (hi > 0 && (hi == t_s.size() || t - t_s[hi - 1] <= t_s[hi] - t)) best = hi - 1;
+    rows.push_back(best);
+  }
+  return rows;
+}
+
+bool RenderRun(const RenderOptions& opt, const std::atomic<int>* stop) {
+  if (!(opt.fps > 0.0) || !std::isfinite(opt.fps) || opt.fps > 1000.0) {
+    throw InputError(fmt::format("error: --fps: {}: must be above 0 and at most 1000", opt.fps));
+  }
+  const auto check_size = [](const char* name, int v) {
+    if (v < 16 || v > 8192 || v % 2 != 0) {
+      throw InputError(fmt::format("error: {}: {}: must be even and in 16..8192 (H.264 yuv420p)", name, v));
+    }
+  };
+  check_size("--width", opt.width);
+  check_size("--height", opt.height);
+  if (opt.png_every < 0) throw InputError(fmt::format("error: --png-every: {}: must be 1 or more", opt.png_every));
+  const int png_every = opt.png_every > 0 ? opt.png_every : std::max(1, static_cast<int>(std::lround(opt.fps)));
+
+  const RunLog log = LoadRun(opt.run_dir);
+  const std::vector<size_t> rows = FrameRows(log.t_s, opt.fps);
+  if (rows.empty()) {
+    throw InputError(fmt::format("error: {}: no frame time k/{} inside the logged span",
+                                 (fs::path(opt.run_dir) / "timeseries.csv").string(), opt.fps));
+  }
+  // Without ffmpeg there is no video: fail before writing anything (no PNG-only half result).
+  const std::string ffmpeg = FindFfmpeg();
+  if (ffmpeg.empty()) {
+    throw InputError(
+        "error: ffmpeg: not found on PATH; `xquad render` pipes frames to it for video.mp4 "
+        "(Debian: apt-get install ffmpeg)");
+  }
+
+  OutputDir out(opt.run_dir);
+  fs::create_directory(out.Staged("frames"));
+  Renderer renderer(opt.width, opt.height);
+  FfmpegPipe video(ffmpeg, out.Staged("video.mp4"), opt.width, opt.height, opt.fps);
+  for (size_t k = 0; k < rows.size(); ++k) {
+    if (stop != nullptr && stop->load() != 0) return false;  // ~FfmpegPipe ends ffmpeg, ~OutputDir the staging
+    const Image frame = renderer.Render(log.scene, log.poses[rows[k]]);
+    video.Write(frame);
+    if (k % static_cast<size_t>(png_every) == 0) {
+      WritePng((fs::path(out.Staged("frames")) / fmt::format("frame_{:05d}.png", k)).string(), frame);
+    }
+  }
+  video.Finish();
+  out.Commit();
+  return true;
+}
+
+}  // namespace xquad
