@@ -1,9 +1,8 @@
 // The renderer and `xquad render`'s pieces, checked against geometry: same pose same pixels, the body where it
 // is, its front where its yaw says, PNG files that read back, and which logged row each video frame shows.
 
-#include <unistd.h>
-
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>

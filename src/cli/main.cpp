@@ -1,11 +1,10 @@
 // xquad: the command line. Parses options, dispatches to a command, maps errors to exit codes.
 
+#include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
 #include <exception>
-
-#include <CLI/CLI.hpp>
 
 #include "bench/bench.h"
 #include "cli/paper_command.h"
@@ -37,8 +36,9 @@ int main(int argc, char** argv) {
   // First: a signal from here on stops the work at a step boundary instead of killing the process.
   std::signal(SIGINT, OnStopSignal);
   std::signal(SIGTERM, OnStopSignal);
-  CLI::App app{"xquad: a quadcopter attitude-control testbed on the Bullet physics engine\n"
-               "(Tamami et al. 2014, PD and PD + Active Force Control for an x-configuration quadcopter)"};
+  CLI::App app{
+      "xquad: a quadcopter attitude-control testbed on the Bullet physics engine\n"
+      "(Tamami et al. 2014, PD and PD + Active Force Control for an x-configuration quadcopter)"};
   app.set_version_flag("--version", kVersion);
   app.require_subcommand(1);
 
@@ -71,7 +71,9 @@ int main(int argc, char** argv) {
 
   SweepCommandOptions sweep;
   CLI::App* sweep_cmd = app.add_subcommand("sweep", "Run every case of a sweep file: results.csv in case order");
-  sweep_cmd->add_option("sweep", sweep.sweep_path, "Sweep YAML (base, set, grid)")->required()->check(CLI::ExistingFile);
+  sweep_cmd->add_option("sweep", sweep.sweep_path, "Sweep YAML (base, set, grid)")
+      ->required()
+      ->check(CLI::ExistingFile);
   sweep_cmd->add_option("--out", sweep.out_dir, "Result folder (default: results/<sweep name>)");
   sweep_cmd->add_option("-j,--jobs", sweep.jobs, "Cases at once (outputs are the same bytes whatever N)")
       ->check(CLI::Range(1, 256));
