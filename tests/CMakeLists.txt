@@ -40,6 +40,14 @@ target_link_libraries(paper_reproduction_test PRIVATE xquad_cli)     # compares 
 target_link_libraries(bench_test PRIVATE xquad_bench)                # MeasureBench, RunBench
 target_link_libraries(render_test PRIVATE xquad_render)              # Renderer, PNG, frame timing
 
+# Golden outputs of the paper's runs, through the binary itself (tests/golden_test.cpp says how to refresh).
+add_executable(golden_test golden_test.cpp)
+target_compile_options(golden_test PRIVATE ${XQUAD_WARNINGS})
+target_link_libraries(golden_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(golden_test PRIVATE XQUAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" XQUAD_BINARY="$<TARGET_FILE:xquad>")
+add_dependencies(golden_test xquad)
+gtest_discover_tests(golden_test DISCOVERY_TIMEOUT 60)
+
 # CLI smoke tests: the binary itself.
 add_test(NAME cli.help COMMAND xquad --help)
 add_test(NAME cli.short_run COMMAND xquad run --set duration_s=0.1 --out ${CMAKE_CURRENT_BINARY_DIR}/smoke_run -q)
