@@ -27,85 +27,99 @@ set(XQUAD_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conv
 
 configure_file(src/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/xquad/version.h @ONLY)
 
-# Core library: model, plant, control, scenario, simulation, metrics, io, studies. No command line here.
-add_library(xquad_core
-  # the airframe and its allocation
-  src/model/airframe.cpp
-  src/model/attitude.cpp
-  src/model/mixer.cpp
-  # three plants behind one interface; only bullet_plant.cpp sees Bullet
-  src/plant/rotor_wrench.cpp
-  src/plant/bullet_plant.cpp
-  src/plant/rigid_plant.cpp
-  src/plant/paper_plant.cpp
-  src/plant/make_plant.cpp
-  src/plant/bullet_bare.cpp  # the least a Bullet step costs, for `xquad bench`
-  # control: PD, AFC, the controller that combines them
-  src/control/pd.cpp
-  src/control/afc.cpp
-  src/control/controller.cpp
-  src/disturbance/disturbance.cpp
-  # scenarios from YAML
-  src/scenario/yaml_tree.cpp
-  src/scenario/suggest.cpp
-  src/scenario/scenario.cpp
-  # the step loop and what is measured of it
-  src/sim/simulation.cpp
-  src/sim/parallel_for.cpp
-  src/metrics/metrics.cpp
-  # outputs
-  src/io/csv.cpp
-  src/io/summary.cpp
-  src/io/output_dir.cpp
-  src/io/text_file.cpp
-  src/io/progress.cpp
-  src/io/gnuplot.cpp
-  # studies built on runs
-  src/validate/validate.cpp
-  src/paper/paper_reproduction.cpp
-  src/paper/paper_figures.cpp
-  src/sweep/sweep_file.cpp
-  src/sweep/sweep.cpp
-)
-target_include_directories(xquad_core PUBLIC src ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_compile_definitions(xquad_core PRIVATE XQUAD_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models"
-                                              XQUAD_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
-target_compile_options(xquad_core PRIVATE ${XQUAD_WARNINGS})
-target_link_libraries(xquad_core
-  PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt
-  PRIVATE bullet_float64 Threads::Threads)
+# Layers. Each is one library whose headers are reachable only through its own include root
+# (build/include/<layer>/<folder> -> src/<folder>), so a header of a layer not linked as a dependency is not
+# found: an #include against the grain fails to compile. The README's layout table lists the same edges.
+function(xquad_layer name)
+  cmake_parse_arguments(L "" "" "FOLDERS;SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  add_library(xquad_${name} ${L_SOURCES})
+  set(root ${CMAKE_CURRENT_BINARY_DIR}/include/${name})
+  foreach(folder ${L_FOLDERS})
+    get_filename_component(leaf ${folder} NAME)
+    file(MAKE_DIRECTORY ${root})
+    if(NOT EXISTS ${root}/${leaf})
+      file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${folder} ${root}/${leaf} SYMBOLIC)
+    endif()
+  endforeach()
+  target_include_directories(xquad_${name} PUBLIC ${root})
+  target_compile_options(xquad_${name} PRIVATE ${XQUAD_WARNINGS})
+  target_link_libraries(xquad_${name} PUBLIC ${L_PUBLIC} PRIVATE ${L_PRIVATE})
+endfunction()
+
+# config: the YAML tree with sources, located errors, invariant checks, struct decoding.
+xquad_layer(config FOLDERS src/config SOURCES src/config/yaml_tree.cpp src/config/suggest.cpp
+            PUBLIC yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
+target_include_directories(xquad_config PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# model: the airframe and its rotors, attitude, allocation and mixer, the loads of a step.
+xquad_layer(model FOLDERS src/model
+            SOURCES src/model/airframe.cpp src/model/attitude.cpp src/model/mixer.cpp src/model/loads.cpp
+            PUBLIC Eigen3::Eigen PRIVATE xquad_config)
+# plant: three models of the rigid airframe behind one interface; only this layer sees Bullet.
+xquad_layer(plant FOLDERS src/plant
+            SOURCES src/plant/rotor_wrench.cpp src/plant/bullet_plant.cpp src/plant/rigid_plant.cpp
+                    src/plant/paper_plant.cpp src/plant/make_plant.cpp
+                    src/plant/bullet_bare.cpp  # the least a Bullet step costs, for `xquad bench`
+            PUBLIC xquad_model PRIVATE bullet_float64)
+# control: the controller interface and registry, one file per controller, the reference.
+xquad_layer(control FOLDERS src/control
+            SOURCES src/control/pd.cpp src/control/afc.cpp src/control/reference.cpp
+                    src/control/controller_registry.cpp src/control/pd_controller.cpp
+                    src/control/pd_afc_controller.cpp src/control/paper_afc_controller.cpp
+                    src/control/torque_afc_controller.cpp
+            PUBLIC xquad_model xquad_config)
+# disturbance: the load-source interface and registry, one file per type.
+xquad_layer(disturbance FOLDERS src/disturbance
+            SOURCES src/disturbance/waveform.cpp src/disturbance/point_force.cpp src/disturbance/torque.cpp
+                    src/disturbance/disturbance_registry.cpp
+            PUBLIC xquad_model xquad_config)
+# scenario: a whole run's config from YAML and --set, decoded through the registries.
+xquad_layer(scenario FOLDERS src/scenario SOURCES src/scenario/scenario.cpp
+            PUBLIC xquad_config xquad_model xquad_plant xquad_control xquad_disturbance)
+target_compile_definitions(xquad_scenario PRIVATE XQUAD_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
+# metrics: error metrics computed as a run goes.
+xquad_layer(metrics FOLDERS src/metrics SOURCES src/metrics/metrics.cpp)
+# sim: the step loop as a pipeline (sense, control, actuate, disturb, step, check, record); runs in parallel.
+xquad_layer(sim FOLDERS src/sim
+            SOURCES src/sim/sense.cpp src/sim/actuate.cpp src/sim/disturb.cpp src/sim/check.cpp src/sim/record.cpp
+                    src/sim/simulation.cpp src/sim/parallel_for.cpp
+            PUBLIC xquad_scenario xquad_metrics PRIVATE xquad_config Threads::Threads)
+# io: result files (CSV, JSON, folders swapped in whole), progress, gnuplot.
+xquad_layer(io FOLDERS src/io
+            SOURCES src/io/csv.cpp src/io/summary.cpp src/io/output_dir.cpp src/io/text_file.cpp
+                    src/io/progress.cpp src/io/gnuplot.cpp
+            PUBLIC xquad_sim)
+# studies built on runs: cross-validation, the paper's table and figures, sweeps.
+xquad_layer(studies FOLDERS src/validate src/paper src/sweep
+            SOURCES src/validate/validate.cpp src/paper/paper_reproduction.cpp src/paper/paper_figures.cpp
+                    src/sweep/sweep_file.cpp src/sweep/sweep.cpp
+            PUBLIC xquad_io)
+target_compile_definitions(xquad_studies PRIVATE XQUAD_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
+
+# Everything below the command line, for the tests and the benchmarks.
+add_library(xquad_core INTERFACE)
+target_link_libraries(xquad_core INTERFACE xquad_studies)
 
 # The commands (argument structs in, exit codes out), then the thin executable that parses the command line.
-add_library(xquad_cli
-  src/cli/run_command.cpp
-  src/cli/validate_command.cpp
-  src/cli/paper_command.cpp
-  src/cli/sweep_command.cpp
-)
-target_compile_options(xquad_cli PRIVATE ${XQUAD_WARNINGS})
-target_link_libraries(xquad_cli PUBLIC xquad_core)
+xquad_layer(cli FOLDERS src/cli
+            SOURCES src/cli/run_command.cpp src/cli/validate_command.cpp src/cli/paper_command.cpp
+                    src/cli/sweep_command.cpp
+            PUBLIC xquad_studies)
 
 # `xquad bench`: Google Benchmark measures the step loop on each plant and a bare Bullet step.
-add_library(xquad_bench bench/bench.cpp)
-target_include_directories(xquad_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+xquad_layer(bench FOLDERS bench SOURCES bench/bench.cpp PUBLIC xquad_io PRIVATE benchmark::benchmark)
 target_compile_definitions(xquad_bench PRIVATE XQUAD_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios"
                                                XQUAD_BUILD_TYPE="$<CONFIG>")
-target_compile_options(xquad_bench PRIVATE ${XQUAD_WARNINGS})
-target_link_libraries(xquad_bench PUBLIC xquad_core PRIVATE benchmark::benchmark)
 
 # `xquad render`: off-screen OpenGL (OSMesa) frames of logged states, PNG (libpng), H.264 through ffmpeg.
 # Only the executable links it; the core library knows nothing of it.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
-add_library(xquad_render
-  render/renderer.cpp     # the OSMesa context and the drawing of one pose
-  render/png.cpp          # PNG files
-  render/ffmpeg_pipe.cpp  # raw RGB frames to ffmpeg
-  render/render_run.cpp   # a run's log to frame times, video.mp4 and frames/
-)
-target_include_directories(xquad_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(xquad_render PRIVATE ${XQUAD_WARNINGS})
-target_link_libraries(xquad_render PUBLIC xquad_core PRIVATE PkgConfig::OSMESA PNG::PNG)
+xquad_layer(render FOLDERS render
+            SOURCES render/renderer.cpp     # the OSMesa context and the drawing of one pose
+                    render/png.cpp          # PNG files
+                    render/ffmpeg_pipe.cpp  # raw RGB frames to ffmpeg
+                    render/render_run.cpp   # a run's files to frame times, video.mp4 and frames/
+            PUBLIC xquad_io PRIVATE PkgConfig::OSMESA PNG::PNG)
 
 add_executable(xquad src/cli/main.cpp src/cli/render_command.cpp)
 target_compile_options(xquad PRIVATE ${XQUAD_WARNINGS})

@@ -14,12 +14,12 @@
 #include <string>
 #include <vector>
 
-#include "cli/exit_codes.h"
 #include "io/csv.h"
 #include "model/airframe.h"
 #include "plant/bullet_bare.h"
-#include "scenario/input_error.h"
+#include "config/input_error.h"
 #include "scenario/scenario.h"
+#include "sim/disturb.h"
 #include "sim/simulation.h"
 #include "xquad/version.h"
 
@@ -74,9 +74,12 @@ void BenchSimulate(benchmark::State& state, const Scenario& s, const std::string
 // disturbance at its amplitude.
 void BenchBare(benchmark::State& state, const Scenario& s, const std::atomic<int>* stop) {
   PlantInput in;
-  in.w_radps.fill(HoverSpeedRadps(s.model));
-  in.f_dist = Eigen::Vector3d(0.0, 0.0, -s.disturbance.amplitude_N);
-  in.p_dist_B = Eigen::Vector3d(s.disturbance.offset_m[0], s.disturbance.offset_m[1], 0.0);
+  in.w_radps = RotorSpeeds(RotorCount(s.model), HoverSpeedRadps(s.model));
+  // The disturbance at its amplitude: the first entry's force as the step loop applies it at t = 1/(4f).
+  Disturbances dist(s);
+  std::vector<double> channels(dist.channel_names().size());
+  const RigidState level;
+  dist.Apply({0.25 / 0.4, s.physics.dt_s, &level, Eigen::Matrix3d::Identity()}, &in.loads, channels.data());
   const long long n = StepCount(s);
   long long steps = 0;
   for (auto _ : state) {
@@ -277,14 +280,14 @@ int RunBench(const BenchOptions& opt, const std::atomic<int>* stop) {
   const nlohmann::ordered_json report = MeasureBench(opt, stop);
   if (report.contains("interrupted")) {
     std::fprintf(stderr, "bench: interrupted\n");
-    return StoppedExitCode(stop);
+    return kBenchInterrupted;
   }
   if (opt.json) {
     std::fputs((report.dump(2) + "\n").c_str(), stdout);
   } else {
     std::fputs(BenchTable(report).c_str(), stdout);
   }
-  return kExitOk;
+  return 0;  // exit code: ok
 }
 
 }  // namespace xquad

@@ -23,7 +23,10 @@ nlohmann::ordered_json MeasureBench(const BenchOptions& opt, const std::atomic<i
 /// The report as a readable table.
 std::string BenchTable(const nlohmann::ordered_json& report);
 
-/// Measures and prints the report on stdout (JSON or table); returns the exit code.
+/// What RunBench returns when `stop` ended it before the report (the command turns it into 128 + the signal).
+inline constexpr int kBenchInterrupted = -1;
+
+/// Measures and prints the report on stdout (JSON or table); returns 0, or kBenchInterrupted.
 int RunBench(const BenchOptions& opt, const std::atomic<int>* stop = nullptr);
 
 }  // namespace xquad

@@ -13,7 +13,7 @@
 #include "io/output_dir.h"
 #include "render/ffmpeg_pipe.h"
 #include "render/png.h"
-#include "scenario/input_error.h"
+#include "config/input_error.h"
 
 namespace xquad {
 
@@ -202,7 +202,7 @@ bool RenderRun(const RenderOptions& opt, const std::atomic<int>* stop) {
         "(Debian: apt-get install ffmpeg)");
   }
 
-  OutputDir out(opt.run_dir);
+  OutputDir out(opt.run_dir, "RUNDIR");
   fs::create_directory(out.Staged("frames"));
   Renderer renderer(opt.width, opt.height);
   FfmpegPipe video(ffmpeg, out.Staged("video.mp4"), opt.width, opt.height, opt.fps);

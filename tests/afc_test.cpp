@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "scenario/input_error.h"
+#include "config/input_error.h"
 #include "scenario/scenario.h"
 #include "sim/simulation.h"
 #include "test_support.h"

@@ -10,7 +10,7 @@
 #include "model/attitude.h"
 #include "plant/bullet_bare.h"
 #include "plant/bullet_plant.h"
-#include "scenario/input_error.h"
+#include "config/input_error.h"
 
 namespace xquad {
 namespace {

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "scenario/input_error.h"
+#include "config/input_error.h"
 #include "test_support.h"
 
 namespace xquad {
@@ -26,7 +26,7 @@ TEST(OutputDir, CommitCreatesTheFolderAndMovesTheFilesIn) {
   const test::TempDir tmp;
   const fs::path dir = tmp / "results";
   {
-    OutputDir out(dir.string());
+    OutputDir out(dir.string(), "--out");
     Write(out.Staged("summary.json"), "new");
     EXPECT_FALSE(fs::exists(dir));  // nothing in place before Commit
     out.Commit();
@@ -39,7 +39,7 @@ TEST(OutputDir, WithoutCommitNothingIsLeftBehind) {
   const test::TempDir tmp;
   const fs::path dir = tmp / "results";
   {
-    OutputDir out(dir.string());
+    OutputDir out(dir.string(), "--out");
     Write(out.Staged("summary.json"), "half-written");
   }
   EXPECT_FALSE(fs::exists(dir));
@@ -53,7 +53,7 @@ TEST(OutputDir, CommitReplacesItsFilesAndKeepsOthers) {
   Write((dir / "summary.json").string(), "old");
   Write((dir / "validation" / "report.md").string(), "kept");
   {
-    OutputDir out(dir.string());
+    OutputDir out(dir.string(), "--out");
     Write(out.Staged("summary.json"), "new");
     out.Commit();
   }

@@ -12,7 +12,7 @@
 #include "render/png.h"
 #include "render/render_run.h"
 #include "render/renderer.h"
-#include "scenario/input_error.h"
+#include "config/input_error.h"
 
 namespace xquad {
 namespace {

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "scenario/input_error.h"
+#include "config/input_error.h"
 #include "test_support.h"
 
 namespace xquad {

@@ -12,7 +12,7 @@
 #include <utility>
 
 #include "io/text_file.h"
-#include "scenario/input_error.h"
+#include "config/input_error.h"
 #include "test_support.h"
 
 namespace xquad {

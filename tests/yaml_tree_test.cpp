@@ -1,11 +1,11 @@
-#include "scenario/yaml_tree.h"
+#include "config/yaml_tree.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "scenario/input_error.h"
+#include "config/input_error.h"
 
 namespace xquad {
 namespace {

@@ -12,7 +12,7 @@
 #include "cli/run_command.h"
 #include "cli/sweep_command.h"
 #include "cli/validate_command.h"
-#include "scenario/input_error.h"
+#include "config/input_error.h"
 #include "xquad/version.h"
 
 namespace {
@@ -147,7 +147,10 @@ int main(int argc, char** argv) {
     if (sweep_cmd->parsed()) return SweepCommand(sweep, &g_stop_signal);
     if (validate_cmd->parsed()) return ValidateCommand(validate, &g_stop_signal);
     if (merge_cmd->parsed()) return MergeCommand(merge);
-    if (bench_cmd->parsed()) return RunBench(bench, &g_stop_signal);
+    if (bench_cmd->parsed()) {
+      const int code = RunBench(bench, &g_stop_signal);
+      return code == kBenchInterrupted ? StoppedExitCode(&g_stop_signal) : code;
+    }
     if (render_cmd->parsed()) return RenderCommand(render, &g_stop_signal);
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());

@@ -19,11 +19,12 @@ int RunCommand(const RunOptions& opt, const std::atomic<int>* stop, std::string*
   for (const std::string& text : opt.sets) overrides.push_back(ParseOverride(text));
   if (!opt.plant.empty()) overrides.push_back({"physics.plant", opt.plant, "--plant"});  // last: it wins
   const Scenario scenario = LoadScenario(opt.scenario_path, overrides);
+  for (const std::string& w : scenario.warnings) std::fprintf(stderr, "%s\n", w.c_str());
   const std::string out_dir =
       opt.out_dir.empty() ? (std::filesystem::path("results") / scenario.name).string() : opt.out_dir;
 
   if (out_dir_used != nullptr) *out_dir_used = out_dir;
-  OutputDir out(out_dir);
+  OutputDir out(out_dir, "--out");
   CsvWriter csv(out.Staged("timeseries.csv"));
   const RunResult result = Simulate(scenario, &csv, stop);
   csv.Close();

@@ -9,7 +9,7 @@
 #include "io/output_dir.h"
 #include "io/summary.h"
 #include "io/text_file.h"
-#include "scenario/input_error.h"
+#include "config/input_error.h"
 #include "scenario/scenario.h"
 #include "validate/validate.h"
 
@@ -24,10 +24,11 @@ int ValidateCommand(const ValidateOptions& opt, const std::atomic<int>* stop) {
     }
   }
   const Scenario scenario = LoadScenario(opt.scenario_path, overrides);
+  for (const std::string& w : scenario.warnings) std::fprintf(stderr, "%s\n", w.c_str());
   const std::string out_dir =
       opt.out_dir.empty() ? (std::filesystem::path("results") / scenario.name / "validation").string() : opt.out_dir;
 
-  OutputDir out(out_dir);  // a bad --out fails here, before the runs
+  OutputDir out(out_dir, "--out");  // a bad --out fails here, before the runs
   const ValidationResult result = Validate(scenario, stop);
   if (result.status == RunStatus::kInterrupted) {
     std::fprintf(stderr, "%s\n", result.message.c_str());

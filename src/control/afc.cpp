@@ -7,11 +7,17 @@ namespace {
 
 double Sign(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
 
-// Rotor patterns of a positive roll and a positive pitch differential (SPEC §4 step 6), rotors 1..4.
-constexpr double kRollPattern[kRotorCount] = {+1.0, +1.0, -1.0, -1.0};
-constexpr double kPitchPattern[kRotorCount] = {-1.0, +1.0, +1.0, -1.0};
+// Rotor patterns of a positive roll and a positive pitch differential of an x4 airframe, rotors 1..4 (eq. 23's
+// increment goes to every rotor whole, with the differential's sign).
+constexpr int kX4 = 4;
+constexpr double kRollPattern[kX4] = {+1.0, +1.0, -1.0, -1.0};
+constexpr double kPitchPattern[kX4] = {-1.0, +1.0, +1.0, -1.0};
 
 }  // namespace
+
+std::vector<std::string> AfcSignalNames() {
+  return {"w_afc_roll_radps", "w_afc_pitch_radps", "tau_est_x_Nm", "tau_est_y_Nm"};
+}
 
 const Eigen::Vector2d& LowPass::Update(const Eigen::Vector2d& x, double dt_s) {
   if (cutoff_hz_ <= 0.0) {
@@ -28,7 +34,7 @@ const Eigen::Vector2d& LowPass::Update(const Eigen::Vector2d& x, double dt_s) {
 
 Eigen::Vector2d SpeedDifferentials(const RotorSpeeds& w) {
   Eigen::Vector2d d{0.0, 0.0};
-  for (int i = 0; i < kRotorCount; ++i) {
+  for (int i = 0; i < kX4; ++i) {
     d.x() += kRollPattern[i] * w[i];
     d.y() += kPitchPattern[i] * w[i];
   }
@@ -37,7 +43,7 @@ Eigen::Vector2d SpeedDifferentials(const RotorSpeeds& w) {
 
 bool AddAfcSpeeds(const Eigen::Vector2d& w_afc_radps, double w_max_radps, RotorSpeeds* w_radps) {
   bool clamped = false;
-  for (int i = 0; i < kRotorCount; ++i) {
+  for (int i = 0; i < kX4; ++i) {
     double& w = (*w_radps)[i];
     w += kRollPattern[i] * w_afc_radps.x() + kPitchPattern[i] * w_afc_radps.y();
     if (w < 0.0) {

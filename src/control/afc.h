@@ -1,12 +1,14 @@
 #pragma once
-// Active Force Control for roll and pitch, in two forms (SPEC §4):
+// Active Force Control for roll and pitch, in two forms:
 //   paper  — Tamami et al. 2014 eqs. 19-23 read literally: an angular-acceleration error turned into a
 //            rotor-speed increment ±w_afc added to the mixer's speeds;
 //   torque — the classic Hewit-Burdess loop: an estimated disturbance torque subtracted from the PD torque.
 // No Bullet, no scenario: inputs are the measured body rate and what the rotors applied on the previous step.
 
 #include <Eigen/Core>
+#include <string>
 #include <utility>
+#include <vector>
 
 #include "model/airframe.h"
 #include "model/mixer.h"
@@ -17,6 +19,10 @@ enum class AfcForm { kPaper, kTorque };
 inline constexpr std::pair<AfcForm, const char*> kAfcFormNames[] = {{AfcForm::kPaper, "paper"},
                                                                     {AfcForm::kTorque, "torque"}};
 constexpr const auto& EnumNames(AfcForm) { return kAfcFormNames; }
+
+/// The log columns of the PD + AFC family: the paper form's increments and the estimated disturbance torque:
+/// w_afc_roll_radps, w_afc_pitch_radps, tau_est_x_Nm, tau_est_y_Nm.
+std::vector<std::string> AfcSignalNames();
 
 /// `controller.afc`: which form and its parameters. Used when controller.type is pd_afc.
 struct AfcConfig {
@@ -51,7 +57,7 @@ class LowPass {
   Eigen::Vector2d y_{0.0, 0.0};
 };
 
-/// Differences of the applied speeds that roll and pitch the airframe (eq. 20, SPEC §4 signs):
+/// Differences of the applied speeds of an x4 airframe that roll and pitch it (eq. 20 in our signs):
 /// W_roll = w1 + w2 - w3 - w4, W_pitch = -w1 + w2 + w3 - w4 [rad/s].
 Eigen::Vector2d SpeedDifferentials(const RotorSpeeds& w_radps);
 
@@ -60,7 +66,7 @@ Eigen::Vector2d SpeedDifferentials(const RotorSpeeds& w_radps);
 /// no upper limit). Returns whether a speed was clamped.
 bool AddAfcSpeeds(const Eigen::Vector2d& w_afc_radps, double w_max_radps, RotorSpeeds* w_radps);
 
-/// AFC, paper form (eqs. 19-23 as SPEC §4 reads them), roll and pitch. State: the previous measured rate.
+/// AFC, paper form (eqs. 19-23 read literally), x4 airframes only, roll and pitch. State: the previous measured rate.
 class PaperAfc {
  public:
   PaperAfc(const Airframe& a, double csens);

@@ -13,11 +13,18 @@ Eigen::Vector3d PdTorque(const PdGains& g, const Measurement& m, const Reference
           g.yaw.kp * e_yaw - g.yaw.kd * m.w_WB_B.z()};
 }
 
+Wrench PdWrench(const PdGains& g, const Airframe& a, bool altitude_hold, const Measurement& m, const Reference& r) {
+  Wrench w;
+  w.tau_B = PdTorque(g, m, r);
+  w.u1_N = CollectiveThrustN(g, a.mass_kg, a.gravity_mps2, altitude_hold, m, r);
+  return w;
+}
+
 double CollectiveThrustN(const PdGains& g, double mass_kg, double gravity_mps2, bool altitude_hold,
                          const Measurement& m, const Reference& r) {
   const double weight_N = mass_kg * gravity_mps2;
   if (!altitude_hold) return weight_N;
-  const double f = weight_N + g.altitude.kp * (r.z_m - m.z_m) - g.altitude.kd * m.vz_mps;
+  const double f = weight_N + g.altitude.kp * (r.p_W.z() - m.p_WB_W.z()) - g.altitude.kd * m.v_WB_W.z();
   // Tilt compensation 1/(cos roll cos pitch), at most 1/kMinTiltCos: near 90° of tilt it would grow without
   // bound, and turn negative upside down.
   const double tilt_cos = std::cos(m.attitude.roll_rad) * std::cos(m.attitude.pitch_rad);

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 
+#include "control/controller.h"
 #include "model/attitude.h"
 #include "model/mixer.h"
 
@@ -26,20 +27,14 @@ struct PdGains {
   AxisGains pitch{0.097, 0.036};
   AxisGains yaw{1.368e-4, 6.84e-5};
   AxisGains altitude{4.2, 4.2};
-};
 
-/// What the controller measures.
-struct Measurement {
-  Euler attitude;                         ///< [rad]
-  Eigen::Vector3d w_WB_B{0.0, 0.0, 0.0};  ///< body rates p, q, r [rad/s]
-  double z_m = 0.0;                       ///< altitude [m]
-  double vz_mps = 0.0;                    ///< climb rate [m/s]
-};
-
-/// The reference: attitude and altitude.
-struct Reference {
-  Euler attitude;    ///< [rad]
-  double z_m = 0.0;  ///< [m]
+  template <class Self, class F>
+  static void Fields(Self& s, F&& f) {
+    f("roll", s.roll);
+    f("pitch", s.pitch);
+    f("yaw", s.yaw);
+    f("altitude", s.altitude);
+  }
 };
 
 /// Body torques of PD on the error e = ref - measured, derivative on the body rate.
@@ -47,6 +42,9 @@ Eigen::Vector3d PdTorque(const PdGains& g, const Measurement& m, const Reference
 
 /// Smallest cos roll·cos pitch the altitude hold compensates for (60° of tilt: at most twice the thrust).
 inline constexpr double kMinTiltCos = 0.5;
+
+/// The wrench PD asks the mixer for: PdTorque and CollectiveThrustN of the controller's airframe model.
+Wrench PdWrench(const PdGains& g, const Airframe& a, bool altitude_hold, const Measurement& m, const Reference& r);
 
 /// Collective thrust: m g when translation is locked; with free translation, the altitude hold
 /// (m g + kp (z_ref - z) - kd ż) / max(cos roll cos pitch, kMinTiltCos).

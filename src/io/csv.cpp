@@ -10,40 +10,10 @@ namespace xquad {
 namespace {
 
 constexpr size_t kBufferBytes = 1 << 20;
-constexpr size_t kMaxRowBytes = 64 * 32;  // 32 columns at most 24 chars each, with room to spare
+constexpr size_t kMaxNumberBytes = 25;  // the longest shortest-round-trip double, "-2.2250738585072014e-308", and ','
+
 
 }  // namespace
-
-const std::vector<std::string>& TimeseriesColumns() {
-  static const std::vector<std::string> columns = {"t_s",
-                                                   "roll_rad",
-                                                   "pitch_rad",
-                                                   "yaw_rad",
-                                                   "p_radps",
-                                                   "q_radps",
-                                                   "r_radps",
-                                                   "x_m",
-                                                   "y_m",
-                                                   "z_m",
-                                                   "w1_radps",
-                                                   "w2_radps",
-                                                   "w3_radps",
-                                                   "w4_radps",
-                                                   "dist_N",
-                                                   "u1_cmd_N",
-                                                   "tau_x_cmd_Nm",
-                                                   "tau_y_cmd_Nm",
-                                                   "tau_z_cmd_Nm",
-                                                   "tau_dist_x_Nm",
-                                                   "tau_dist_y_Nm",
-                                                   "tau_dist_z_Nm",
-                                                   "saturated",
-                                                   "w_afc_roll_radps",
-                                                   "w_afc_pitch_radps",
-                                                   "tau_est_x_Nm",
-                                                   "tau_est_y_Nm"};
-  return columns;
-}
 
 std::string FormatShortest(double v) {
   char buf[32];
@@ -54,9 +24,14 @@ std::string FormatShortest(double v) {
 CsvWriter::CsvWriter(const std::string& path) : buffer_(kBufferBytes) {
   file_ = std::fopen(path.c_str(), "wb");
   if (file_ == nullptr) throw std::runtime_error(fmt::format("cannot write {}: {}", path, std::strerror(errno)));
-  const std::string header = fmt::format("{}\n", fmt::join(TimeseriesColumns(), ","));
-  std::memcpy(buffer_.data(), header.data(), header.size());
-  used_ = header.size();
+}
+
+void CsvWriter::Begin(const std::vector<std::string>& columns) {
+  const std::string header = fmt::format("{}\n", fmt::join(columns, ","));
+  if (buffer_.size() - used_ < header.size()) Flush();
+  if (buffer_.size() < header.size()) buffer_.resize(header.size());
+  std::memcpy(buffer_.data() + used_, header.data(), header.size());
+  used_ += header.size();
 }
 
 CsvWriter::~CsvWriter() {
@@ -70,24 +45,8 @@ void CsvWriter::Put(double v) {
 }
 
 void CsvWriter::Write(const LogRow& row) {
-  if (buffer_.size() - used_ < kMaxRowBytes) Flush();
-  Put(row.t_s);
-  Put(row.attitude.roll_rad);
-  Put(row.attitude.pitch_rad);
-  Put(row.attitude.yaw_rad);
-  for (int i = 0; i < 3; ++i) Put(row.w_WB_B[i]);
-  for (int i = 0; i < 3; ++i) Put(row.p_WB_W[i]);
-  for (double w : row.w_radps) Put(w);
-  Put(row.dist_N);
-  Put(row.cmd.u1_N);
-  for (int i = 0; i < 3; ++i) Put(row.cmd.tau_B[i]);
-  for (int i = 0; i < 3; ++i) Put(row.tau_dist_B[i]);
-  buffer_[used_++] = row.saturated ? '1' : '0';
-  buffer_[used_++] = ',';
-  Put(row.w_afc_radps.x());
-  Put(row.w_afc_radps.y());
-  Put(row.tau_est_B.x());
-  Put(row.tau_est_B.y());
+  if (buffer_.size() - used_ < kMaxNumberBytes * static_cast<size_t>(row.count)) Flush();
+  for (int i = 0; i < row.count; ++i) Put(row.values[i]);
   buffer_[used_ - 1] = '\n';  // the last Put's separator ends the row
 }
 

@@ -5,22 +5,22 @@
 #include <string>
 #include <vector>
 
-#include "sim/simulation.h"
+#include "sim/record.h"
 
 namespace xquad {
 
-/// Column names of timeseries.csv, in order (SPEC §8, unit-suffixed).
-const std::vector<std::string>& TimeseriesColumns();
-
-/// Writes LogRows as CSV to a file. The step loop appends to a preallocated buffer; no allocation per row.
+/// Writes LogRows as CSV to a file: the header from the run's columns, then one line per row. The step loop
+/// appends to a preallocated buffer; no allocation per row.
 class CsvWriter final : public LogSink {
  public:
-  /// Opens `path` for writing and writes the header; throws std::runtime_error when it cannot.
+  /// Opens `path` for writing; throws std::runtime_error when it cannot.
   explicit CsvWriter(const std::string& path);
   ~CsvWriter() override;
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
 
+  /// Writes the header line.
+  void Begin(const std::vector<std::string>& columns) override;
   void Write(const LogRow& row) override;
   /// Flushes and closes; throws std::runtime_error on a write error.
   void Close();

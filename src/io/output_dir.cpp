@@ -6,13 +6,13 @@
 #include <filesystem>
 #include <system_error>
 
-#include "scenario/input_error.h"
+#include "config/input_error.h"
 
 namespace xquad {
 
 namespace fs = std::filesystem;
 
-OutputDir::OutputDir(const std::string& dir) : dir_(dir) {
+OutputDir::OutputDir(const std::string& dir, const std::string& named_by) : dir_(dir), named_by_(named_by) {
   // The staging folder sits beside the result folder (same file system, so Commit can rename), and the
   // result folder itself is made only by Commit: a run that fails leaves no new folder behind.
   const fs::path target = fs::path(dir_).lexically_normal();
@@ -21,14 +21,14 @@ OutputDir::OutputDir(const std::string& dir) : dir_(dir) {
   staging_ = (parent / fmt::format(".{}.staging-{}", leaf, ::getpid())).string();
   std::error_code ec;
   if (fs::exists(target, ec) && !fs::is_directory(target, ec)) {
-    throw InputError(fmt::format("error: --out: {}: exists and is not a folder", dir_));
+    throw InputError(fmt::format("error: {}: {}: exists and is not a folder", named_by_, dir_));
   }
   fs::create_directories(parent, ec);
   if (!ec) {
     fs::remove_all(staging_, ec);
     fs::create_directory(staging_, ec);
   }
-  if (ec) throw InputError(fmt::format("error: --out: {}: cannot write there: {}", dir_, ec.message()));
+  if (ec) throw InputError(fmt::format("error: {}: {}: cannot write there: {}", named_by_, dir_, ec.message()));
 }
 
 OutputDir::~OutputDir() {

@@ -9,8 +9,8 @@ namespace xquad {
 class OutputDir {
  public:
   /// Creates a fresh staging folder beside `dir` (and `dir`'s parent folders). Throws InputError naming
-  /// --out when that is impossible.
-  explicit OutputDir(const std::string& dir);
+  /// `named_by` (the option or argument that gave the folder, e.g. "--out") when that is impossible.
+  OutputDir(const std::string& dir, const std::string& named_by);
   /// Removes the staging folder unless committed.
   ~OutputDir();
   OutputDir(const OutputDir&) = delete;
@@ -24,6 +24,7 @@ class OutputDir {
 
  private:
   std::string dir_;
+  std::string named_by_;
   std::string staging_;
   bool committed_ = false;
 };

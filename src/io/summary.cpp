@@ -37,6 +37,15 @@ nlohmann::ordered_json SummaryJson(const Scenario& s, const RunResult& r) {
   j["version"] = kVersion;
   j["model_file"] = s.model_file;  // where `model` was read from ("" when inline); the scenario holds its values
   j["scenario"] = ScenarioToJson(s);
+  // The rotors as simulated (from the layout or the list), for the renderer and anyone reading the log.
+  nlohmann::ordered_json rotors = nlohmann::ordered_json::array();
+  for (const Rotor& r : Rotors(s.model)) {
+    rotors.push_back({{"position_m", {r.p_BR_B.x(), r.p_BR_B.y(), r.p_BR_B.z()}},
+                      {"spin", r.spin > 0 ? "ccw" : "cw"},
+                      {"kt_Ns2", r.kt_Ns2},
+                      {"kd_Nms2", r.kd_Nms2}});
+  }
+  j["rotors"] = rotors;
   return j;
 }
 

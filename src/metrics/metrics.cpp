@@ -1,47 +1,100 @@
 #include "metrics/metrics.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <string>
 
 namespace xquad {
-namespace {
 
-// First time after which |e[k] - centre| <= band holds to the end; null if the last sample is outside.
-std::optional<double> SettlingTime(const std::vector<double>& e, double centre, double band, double dt_s) {
-  for (size_t k = e.size(); k-- > 0;) {
-    if (std::abs(e[k] - centre) > band) {
-      if (k + 1 == e.size()) return std::nullopt;
-      return static_cast<double>(k + 1) * dt_s;
-    }
-  }
-  return 0.0;
+SampleStore::SampleStore(size_t block_samples) : block_(std::max<size_t>(block_samples, 1)) {}
+
+SampleStore::~SampleStore() {
+  if (file_ != nullptr) std::fclose(file_);
 }
 
-}  // namespace
+void SampleStore::Append(double v) {
+  if (used_ == block_.size()) Spill();
+  block_[used_++] = v;
+}
 
-AxisMetrics ComputeAxisMetrics(const std::vector<double>& e, double dt_s, double band_rad) {
-  AxisMetrics m;
-  if (e.empty()) return m;
-  double sum_sq = 0.0;
-  for (double v : e) {
-    m.max_abs_error_rad = std::max(m.max_abs_error_rad, std::abs(v));
-    sum_sq += v * v;
+void SampleStore::Spill() {
+  if (file_ == nullptr) {
+    file_ = std::tmpfile();  // removed by the system when closed, or when the process ends
+    if (file_ == nullptr) throw std::runtime_error(std::string("metrics: no temporary file: ") + std::strerror(errno));
+    read_.resize(block_.size());
   }
-  m.rms_error_rad = std::sqrt(sum_sq / static_cast<double>(e.size()));
-  m.settling_time_s = SettlingTime(e, 0.0, band_rad, dt_s);
+  if (std::fwrite(block_.data(), sizeof(double), used_, file_) != used_) {
+    throw std::runtime_error(std::string("metrics: cannot write the temporary file: ") + std::strerror(errno));
+  }
+  spilled_ += static_cast<long long>(used_);
+  used_ = 0;
+}
 
-  // The last second of samples, or the last 10% when the run is shorter than a second.
-  const size_t last_index = e.size() - 1;
-  const double span_s = static_cast<double>(last_index) * dt_s;
-  const size_t tail_steps = span_s >= 1.0 ? static_cast<size_t>(std::llround(1.0 / dt_s))
-                                          : static_cast<size_t>(std::llround(0.1 * static_cast<double>(last_index)));
-  const size_t first = last_index - std::min(tail_steps, last_index);
+void SampleStore::ReadBlock(long long first, size_t count, double* out) {
+  if (std::fflush(file_) != 0 || std::fseek(file_, static_cast<long>(first * static_cast<long long>(sizeof(double))), SEEK_SET) != 0 ||
+      std::fread(out, sizeof(double), count, file_) != count) {
+    throw std::runtime_error(std::string("metrics: cannot read the temporary file: ") + std::strerror(errno));
+  }
+  std::fseek(file_, 0, SEEK_END);
+}
+
+AxisMetricsAccumulator::AxisMetricsAccumulator(double dt_s, double band_rad, size_t block_samples)
+    : dt_s_(dt_s),
+      band_rad_(band_rad),
+      // One second of samples and the one at its start; the tail of a shorter run (10%) is shorter still.
+      ring_(static_cast<size_t>(std::llround(1.0 / dt_s)) + 1),
+      samples_(block_samples) {}
+
+void AxisMetricsAccumulator::Add(double e) {
+  max_abs_ = std::max(max_abs_, std::abs(e));
+  sum_sq_ += e * e;
+  if (std::abs(e) > band_rad_) last_outside_band_ = n_;
+  ring_[static_cast<size_t>(n_ % static_cast<long long>(ring_.size()))] = e;
+  samples_.Append(e);
+  ++n_;
+}
+
+AxisMetrics AxisMetricsAccumulator::Finish() {
+  AxisMetrics m;
+  if (n_ == 0) return m;
+  m.max_abs_error_rad = max_abs_;
+  m.rms_error_rad = std::sqrt(sum_sq_ / static_cast<double>(n_));
+  // First time after which |e| <= band holds to the end; null if the last sample is outside.
+  if (last_outside_band_ == n_ - 1) {
+    m.settling_time_s = std::nullopt;
+  } else {
+    m.settling_time_s = static_cast<double>(last_outside_band_ + 1) * dt_s_;
+  }
+
+  // The last second of samples, or the last 10% when the run is shorter than a second; summed oldest first.
+  const long long last_index = n_ - 1;
+  const double span_s = static_cast<double>(last_index) * dt_s_;
+  const long long tail_steps =
+      span_s >= 1.0 ? std::llround(1.0 / dt_s_) : std::llround(0.1 * static_cast<double>(last_index));
+  const long long first = last_index - std::min(tail_steps, last_index);
+  const long long ring = static_cast<long long>(ring_.size());
   double sum = 0.0;
-  for (size_t k = first; k <= last_index; ++k) sum += e[k];
+  for (long long k = first; k <= last_index; ++k) sum += ring_[static_cast<size_t>(k % ring)];
   const double e_final = sum / static_cast<double>(last_index - first + 1);
   m.steady_state_error_rad = e_final;
-  m.settling_to_final_s = SettlingTime(e, e_final, 0.02 * m.max_abs_error_rad, dt_s);
+
+  const double band = 0.02 * m.max_abs_error_rad;
+  const long long last_off = samples_.FindLast([&](double e) { return std::abs(e - e_final) > band; });
+  if (last_off == last_index) {
+    m.settling_to_final_s = std::nullopt;
+  } else {
+    m.settling_to_final_s = static_cast<double>(last_off + 1) * dt_s_;
+  }
   return m;
+}
+
+AxisMetrics ComputeAxisMetrics(const std::vector<double>& e, double dt_s, double band_rad) {
+  AxisMetricsAccumulator acc(dt_s, band_rad);
+  for (double v : e) acc.Add(v);
+  return acc.Finish();
 }
 
 }  // namespace xquad

@@ -1,6 +1,10 @@
 #pragma once
-// Error metrics of a run (SPEC §6), per axis, over every physics step including t = 0.
+// Error metrics of a run, per axis, over every physics step including t = 0, computed as the run goes.
+// Memory is bounded whatever the run's length: max, RMS and settling_time_s are running values, the last-second
+// mean comes from a ring buffer summed in time order, and settling_to_final_s (which needs e_final and max|e|,
+// known only at the end) reads the samples back from a spill file once the in-memory block is full.
 
+#include <cstdio>
 #include <optional>
 #include <vector>
 
@@ -15,7 +19,70 @@ struct AxisMetrics {
   std::optional<double> steady_state_error_rad;  ///< signed mean of e over the last second (last 10% if shorter)
 };
 
-/// Metrics of the error samples e[k] at t = k dt_s.
+/// Every sample of a run, in order: in memory up to a fixed block, then also in an anonymous temporary file.
+class SampleStore {
+ public:
+  /// `block_samples`: how many samples stay in memory before the store spills to disk.
+  explicit SampleStore(size_t block_samples = 1 << 16);
+  ~SampleStore();
+  SampleStore(const SampleStore&) = delete;
+  SampleStore& operator=(const SampleStore&) = delete;
+
+  void Append(double v);
+  long long size() const { return spilled_ + static_cast<long long>(used_); }
+  /// Index of the last sample for which `pred` holds, or -1; reads from the end, stops at the first hit.
+  template <class Pred>
+  long long FindLast(Pred&& pred);
+
+ private:
+  void Spill();
+  void ReadBlock(long long first, size_t count, double* out);
+
+  std::vector<double> block_;
+  size_t used_ = 0;
+  long long spilled_ = 0;  // samples already in file_
+  std::FILE* file_ = nullptr;
+  std::vector<double> read_;  // a block read back from file_
+};
+
+/// The metrics of one axis, fed one error sample per physics step.
+class AxisMetricsAccumulator {
+ public:
+  /// `dt_s`: time between samples; `band_rad`: the settling band of settling_time_s.
+  AxisMetricsAccumulator(double dt_s, double band_rad, size_t block_samples = 1 << 16);
+  void Add(double e_rad);
+  /// The metrics of the samples added so far.
+  AxisMetrics Finish();
+
+ private:
+  double dt_s_;
+  double band_rad_;
+  long long n_ = 0;
+  double max_abs_ = 0.0;
+  double sum_sq_ = 0.0;
+  long long last_outside_band_ = -1;  // index of the last |e| > band
+  std::vector<double> ring_;          // the last second of samples (at least), oldest overwritten
+  SampleStore samples_;
+};
+
+/// Metrics of the error samples e[k] at t = k dt_s (the same numbers as an accumulator fed them in order).
 AxisMetrics ComputeAxisMetrics(const std::vector<double>& e_rad, double dt_s, double band_rad);
+
+template <class Pred>
+long long SampleStore::FindLast(Pred&& pred) {
+  for (size_t i = used_; i-- > 0;) {
+    if (pred(block_[i])) return spilled_ + static_cast<long long>(i);
+  }
+  for (long long end = spilled_; end > 0;) {
+    const size_t count = static_cast<size_t>(std::min<long long>(end, static_cast<long long>(block_.size())));
+    const long long first = end - static_cast<long long>(count);
+    ReadBlock(first, count, read_.data());
+    for (size_t i = count; i-- > 0;) {
+      if (pred(read_[i])) return first + static_cast<long long>(i);
+    }
+    end = first;
+  }
+  return -1;
+}
 
 }  // namespace xquad

@@ -6,35 +6,46 @@
 
 namespace xquad {
 
-Eigen::Matrix4d AllocationMatrix(const Airframe& a) {
-  Eigen::Matrix4d m;
-  for (int i = 0; i < kRotorCount; ++i) {
-    const double b = RotorAzimuthRad(i);
-    m(0, i) = a.kt_Ns2;                           // u1 = kt Σ w²
-    m(1, i) = a.kt_Ns2 * a.arm_m * std::sin(b);   // τx = kt L Σ sin b_i w²
-    m(2, i) = -a.kt_Ns2 * a.arm_m * std::cos(b);  // τy = -kt L Σ cos b_i w²
-    m(3, i) = -RotorSpinSign(i) * a.kd_Nms2;      // τz = Σ -s_i kd w²
+AllocationMatrix Allocation(const Airframe& a) {
+  const RotorSet rotors = Rotors(a);
+  AllocationMatrix m(4, rotors.count);
+  for (int i = 0; i < rotors.count; ++i) {
+    const Rotor& r = rotors[i];
+    m(0, i) = r.kt_Ns2;             // u1 = Σ kt w²
+    m(1, i) = r.tau_xy_per_w2.x();  // τx = Σ kt p_y w²
+    m(2, i) = r.tau_xy_per_w2.y();  // τy = -Σ kt p_x w²
+    m(3, i) = -r.spin * r.kd_Nms2;  // τz = Σ -s_i kd w²
   }
   return m;
 }
 
-Wrench Allocate(const Eigen::Matrix4d& allocation, const RotorSpeeds& w_radps) {
-  Eigen::Vector4d w2;
-  for (int i = 0; i < kRotorCount; ++i) w2[i] = w_radps[i] * w_radps[i];
-  const Eigen::Vector4d v = allocation * w2;
-  return {v[0], v.tail<3>()};
+Wrench Allocate(const AllocationMatrix& allocation, const RotorSpeeds& w_radps) {
+  // Summed in rotor order, row by row (the same bits as Eigen's fixed 4×4 product for four rotors).
+  double v[4] = {0.0, 0.0, 0.0, 0.0};
+  for (int row = 0; row < 4; ++row) {
+    for (int i = 0; i < w_radps.count; ++i) v[row] += allocation(row, i) * (w_radps[i] * w_radps[i]);
+  }
+  return {v[0], Eigen::Vector3d(v[1], v[2], v[3])};
 }
 
 Mixer::Mixer(const Airframe& a)
-    : allocation_(AllocationMatrix(a)),
-      inverse_(allocation_.inverse()),
-      w_max_sq_(a.w_max_radps > 0.0 ? a.w_max_radps * a.w_max_radps : std::numeric_limits<double>::infinity()) {}
+    : allocation_(Allocation(a)),
+      w_max_sq_(a.w_max_radps > 0.0 ? a.w_max_radps * a.w_max_radps : std::numeric_limits<double>::infinity()) {
+  if (allocation_.cols() == 4) {
+    inverse_ = Eigen::Matrix4d(allocation_).inverse();
+  } else {
+    const Eigen::Matrix4d aat = allocation_ * allocation_.transpose();
+    inverse_ = allocation_.transpose() * aat.inverse();
+  }
+}
 
 MixResult Mixer::Mix(const Wrench& cmd) const {
-  const Eigen::Vector4d w2 = inverse_ * Eigen::Vector4d(cmd.u1_N, cmd.tau_B.x(), cmd.tau_B.y(), cmd.tau_B.z());
+  const double c[4] = {cmd.u1_N, cmd.tau_B.x(), cmd.tau_B.y(), cmd.tau_B.z()};
   MixResult out;
-  for (int i = 0; i < kRotorCount; ++i) {
-    double v = w2[i];
+  out.w_radps.count = rotor_count();
+  for (int i = 0; i < rotor_count(); ++i) {
+    double v = 0.0;  // w_i², summed in the order of Eigen's fixed 4×4 product
+    for (int j = 0; j < 4; ++j) v += inverse_(i, j) * c[j];
     if (v < 0.0) {
       v = 0.0;
       out.saturated = true;

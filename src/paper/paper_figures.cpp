@@ -78,6 +78,10 @@ PaperTraceSink::PaperTraceSink(PaperTrace* out, long long steps, double dt_s) : 
   out_->zoom_w_afc_roll_radps.reserve(zoom);
 }
 
+void PaperTraceSink::Begin(const std::vector<std::string>& columns) {
+  w_afc_roll_ = ColumnIndex(columns, "w_afc_roll_radps");
+}
+
 void PaperTraceSink::Write(const LogRow& row) {
   if (k_++ % kTraceEvery == 0) {
     out_->t_s.push_back(row.t_s);
@@ -86,7 +90,7 @@ void PaperTraceSink::Write(const LogRow& row) {
   }
   if (row.t_s >= kZoomFrom_s && row.t_s < kZoomTo_s && out_->zoom_t_s.size() < out_->zoom_t_s.capacity()) {
     out_->zoom_t_s.push_back(row.t_s);
-    out_->zoom_w_afc_roll_radps.push_back(row.w_afc_radps.x());
+    out_->zoom_w_afc_roll_radps.push_back(w_afc_roll_ >= 0 ? row.values[w_afc_roll_] : 0.0);
   }
 }
 

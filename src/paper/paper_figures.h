@@ -14,11 +14,13 @@ namespace xquad {
 class PaperTraceSink final : public LogSink {
  public:
   PaperTraceSink(PaperTrace* out, long long steps, double dt_s);
+  void Begin(const std::vector<std::string>& columns) override;
   void Write(const LogRow& row) override;
 
  private:
   PaperTrace* out_;
   long long k_ = 0;
+  int w_afc_roll_ = -1;  // column of w_afc_roll_radps, -1 when the controller logs none
 };
 
 /// Writes fig_<disturbance>.{csv,gp} and fig_afc_chatter.{csv,gp} into `dir`; with `draw`, runs gnuplot there.

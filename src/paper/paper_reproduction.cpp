@@ -258,7 +258,7 @@ PaperSummary ReproducePaper(const PaperOptions& opt, const std::atomic<int>* sto
   scenarios.reserve(runs.size());
   for (const PaperRun& p : runs) scenarios.push_back(LoadScenario(PaperScenarioPath(p.disturbance), p.overrides));
 
-  OutputDir out(opt.out_dir);  // a bad --out fails here, before the runs
+  OutputDir out(opt.out_dir, "--out");  // a bad --out fails here, before the runs
   std::vector<PaperRunOutcome> outcomes(runs.size());
   const int n = static_cast<int>(runs.size());
   Progress progress("paper", n, "runs", opt.progress);

@@ -4,7 +4,6 @@
 #include "plant/rotor_wrench.h"
 
 namespace xquad {
-namespace {}  // namespace
 
 RigidState RunBareBulletSteps(const Airframe& a, const PlantInput& in, double dt_s, long long steps) {
   // The world of BulletPlant, built the same way (bullet_plant.cpp).
@@ -27,21 +26,23 @@ RigidState RunBareBulletSteps(const Airframe& a, const PlantInput& in, double dt
   world.addRigidBody(&body);
 
   // The input is constant: body-frame loads once, in the order BulletPlant::Step sums them.
-  btVector3 F_B[kRotorCount], p_BRi_B[kRotorCount];  // thrust [N], arm [m], per rotor
-  double q_drag_B = 0.0;                             // summed drag torque about body z [N m]
-  for (int i = 0; i < kRotorCount; ++i) {
-    F_B[i] = btVector3(0.0, 0.0, RotorThrustN(a, in.w_radps[i]));
-    p_BRi_B[i] = ToBt(RotorPosition_B(a, i));
-    q_drag_B += RotorDragTorqueNm(a, i, in.w_radps[i]);
+  const RotorSet rotors = Rotors(a);
+  btVector3 F_B[kMaxRotors], p_BRi_B[kMaxRotors];  // thrust [N], arm [m], per rotor
+  double q_drag_B = 0.0;                           // summed drag torque about body z [N m]
+  for (int i = 0; i < rotors.count; ++i) {
+    F_B[i] = btVector3(0.0, 0.0, RotorThrustN(rotors[i], in.w_radps[i]));
+    p_BRi_B[i] = ToBt(rotors[i].p_BR_B);
+    q_drag_B += RotorDragTorqueNm(rotors[i], in.w_radps[i]);
   }
   const btVector3 tau_drag_B(0.0, 0.0, q_drag_B);
-  const btVector3 f_dist = ToBt(in.f_dist);
-  const btVector3 p_dist_B = ToBt(in.p_dist_B);
-  const bool dist_in_world = in.dist_frame == ForceFrame::kWorld;
+  const PointForce dist = in.loads.force_count > 0 ? in.loads.force[0] : PointForce{};
+  const btVector3 f_dist = ToBt(dist.f);
+  const btVector3 p_dist_B = ToBt(dist.p_B);
+  const bool dist_in_world = dist.frame == ForceFrame::kWorld;
 
   for (long long k = 0; k < steps; ++k) {
     const btMatrix3x3& R_WB = body.getWorldTransform().getBasis();
-    for (int i = 0; i < kRotorCount; ++i) body.applyForce(R_WB * F_B[i], R_WB * p_BRi_B[i]);
+    for (int i = 0; i < rotors.count; ++i) body.applyForce(R_WB * F_B[i], R_WB * p_BRi_B[i]);
     body.applyTorque(R_WB * tau_drag_B);
     body.applyForce(dist_in_world ? f_dist : R_WB * f_dist, R_WB * p_dist_B);
     world.stepSimulation(dt_s, 0, dt_s);

@@ -4,7 +4,6 @@
 #include "plant/rotor_wrench.h"
 
 namespace xquad {
-namespace {}  // namespace
 
 // Everything Bullet, owned here; destroyed in reverse order of construction.
 struct BulletPlant::World {
@@ -22,8 +21,7 @@ struct BulletPlant::World {
 };
 
 BulletPlant::BulletPlant(const Airframe& a, Translation translation)
-    : airframe_(a), translation_(translation), world_(std::make_unique<World>()) {
-  for (int i = 0; i < kRotorCount; ++i) p_BRi_B_[i] = RotorPosition_B(a, i);
+    : rotors_(Rotors(a)), translation_(translation), world_(std::make_unique<World>()) {
   world_->world.setGravity(btVector3(0.0, 0.0, -a.gravity_mps2));
   const btVector3 inertia(a.inertia_kgm2[0], a.inertia_kgm2[1], a.inertia_kgm2[2]);
   btRigidBody::btRigidBodyConstructionInfo info(a.mass_kg, nullptr, &world_->shape, inertia);
@@ -64,16 +62,23 @@ void BulletPlant::Step(const PlantInput& in, double dt_s) {
   // Rotors: thrust along body +z at each arm position; drag torque about body z. applyForce wants
   // the force and the offset from the centre of mass both in world axes.
   double q_drag_B = 0.0;
-  for (int i = 0; i < kRotorCount; ++i) {
-    const btVector3 F_B(0.0, 0.0, RotorThrustN(airframe_, in.w_radps[i]));
-    body.applyForce(R_WB * F_B, R_WB * ToBt(p_BRi_B_[i]));
-    q_drag_B += RotorDragTorqueNm(airframe_, i, in.w_radps[i]);
+  for (int i = 0; i < rotors_.count; ++i) {
+    const btVector3 F_B(0.0, 0.0, RotorThrustN(rotors_[i], in.w_radps[i]));
+    body.applyForce(R_WB * F_B, R_WB * ToBt(rotors_[i].p_BR_B));
+    q_drag_B += RotorDragTorqueNm(rotors_[i], in.w_radps[i]);
   }
   body.applyTorque(R_WB * btVector3(0.0, 0.0, q_drag_B));
 
-  // Disturbance: a force at its offset point; the engine takes r × F.
-  const btVector3 fd_W = in.dist_frame == ForceFrame::kWorld ? ToBt(in.f_dist) : R_WB * ToBt(in.f_dist);
-  body.applyForce(fd_W, R_WB * ToBt(in.p_dist_B));
+  // Disturbances: each force at its own point, in the order they were added; the engine takes r × F.
+  for (int i = 0; i < in.loads.force_count; ++i) {
+    const PointForce& f = in.loads.force[static_cast<size_t>(i)];
+    const btVector3 fd_W = f.frame == ForceFrame::kWorld ? ToBt(f.f) : R_WB * ToBt(f.f);
+    body.applyForce(fd_W, R_WB * ToBt(f.p_B));
+  }
+  for (int i = 0; i < in.loads.torque_count; ++i) {
+    const BodyTorque& t = in.loads.torque[static_cast<size_t>(i)];
+    body.applyTorque(t.frame == ForceFrame::kWorld ? ToBt(t.tau) : R_WB * ToBt(t.tau));
+  }
 
   world_->world.stepSimulation(dt_s, 0, dt_s);
 
@@ -86,6 +91,12 @@ void BulletPlant::Step(const PlantInput& in, double dt_s) {
     body.setLinearVelocity(btVector3(0.0, 0.0, 0.0));
   }
   ReadState();
+}
+
+void BulletPlant::SetMassProperties(const MassProperties& m) {
+  btRigidBody& body = *world_->body;
+  body.setMassProps(m.mass_kg, ToBt(m.inertia_kgm2));
+  body.updateInertiaTensor();  // the world-frame inverse inertia, at the current attitude
 }
 
 void BulletPlant::ReadState() {

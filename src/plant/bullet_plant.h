@@ -1,7 +1,6 @@
 #pragma once
 // The Bullet plant: one btRigidBody in a btDiscreteDynamicsWorld, double precision. Bullet types stay in the .cpp.
 
-#include <array>
 #include <memory>
 
 #include "plant/plant.h"
@@ -21,14 +20,14 @@ class BulletPlant final : public Plant {
   void Reset(const RigidState& s) override;
   void Step(const PlantInput& in, double dt_s) override;
   const RigidState& state() const override { return state_; }
+  void SetMassProperties(const MassProperties& m) override;
 
  private:
   struct World;
   void ReadState();
 
-  Airframe airframe_;
+  RotorSet rotors_;  // hub positions, body frame [m], and coefficients; constant
   Translation translation_;
-  std::array<Eigen::Vector3d, kRotorCount> p_BRi_B_;  // rotor positions, body frame [m]; constant
   std::unique_ptr<World> world_;
   RigidState state_;
   Eigen::Vector3d p_locked_W_{0.0, 0.0, 0.0};

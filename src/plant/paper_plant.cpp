@@ -23,8 +23,8 @@ Eigen::Matrix3d Rotation(const EulerState& x) {
   return QuaternionFromEuler({x.rpy_rad.x(), x.rpy_rad.y(), x.rpy_rad.z()}).toRotationMatrix();
 }
 
-EulerState Evaluate(const Airframe& a, bool locked, const PlantInput& in, const EulerState& x) {
-  const BodyLoads loads = TotalLoads(a, in, Rotation(x));
+EulerState Evaluate(const Airframe& a, const RotorSet& rotors, bool locked, const PlantInput& in, const EulerState& x) {
+  const BodyLoads loads = TotalLoads(rotors, in, Rotation(x));
   const double Ixx = a.inertia_kgm2[0], Iyy = a.inertia_kgm2[1], Izz = a.inertia_kgm2[2];
   const double phi_dot = x.rpy_dot_radps.x(), theta_dot = x.rpy_dot_radps.y(), psi_dot = x.rpy_dot_radps.z();
   const Eigen::Vector3d& tau = loads.tau_B;
@@ -44,7 +44,8 @@ EulerState Evaluate(const Airframe& a, bool locked, const PlantInput& in, const 
 
 }  // namespace
 
-PaperPlant::PaperPlant(const Airframe& a, Translation translation) : airframe_(a), translation_(translation) {
+PaperPlant::PaperPlant(const Airframe& a, Translation translation)
+    : airframe_(a), rotors_(Rotors(a)), translation_(translation) {
   Publish();
 }
 
@@ -59,7 +60,7 @@ void PaperPlant::Reset(const RigidState& s) {
 
 void PaperPlant::Step(const PlantInput& in, double dt_s) {
   const bool locked = translation_ == Translation::kLocked;
-  const auto f = [&](const EulerState& x) { return Evaluate(airframe_, locked, in, x); };
+  const auto f = [&](const EulerState& x) { return Evaluate(airframe_, rotors_, locked, in, x); };
   x_ = Rk4Step(x_, dt_s, f, Advance);
   Publish();
 }
@@ -69,6 +70,15 @@ void PaperPlant::Publish() {
   state_.v_WB_W = x_.v_WB_W;
   state_.q_WB = QuaternionFromEuler({x_.rpy_rad.x(), x_.rpy_rad.y(), x_.rpy_rad.z()});
   state_.w_WB_B = x_.rpy_dot_radps;
+}
+
+}  // namespace xquad
+
+namespace xquad {
+
+void PaperPlant::SetMassProperties(const MassProperties& m) {
+  airframe_.mass_kg = m.mass_kg;
+  airframe_.inertia_kgm2 = {m.inertia_kgm2.x(), m.inertia_kgm2.y(), m.inertia_kgm2.z()};
 }
 
 }  // namespace xquad

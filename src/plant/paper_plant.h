@@ -17,6 +17,7 @@ class PaperPlant final : public Plant {
   void Reset(const RigidState& s) override;
   void Step(const PlantInput& in, double dt_s) override;
   const RigidState& state() const override { return state_; }
+  void SetMassProperties(const MassProperties& m) override;
 
   /// The integrated state (roll, pitch, yaw, their rates, position, velocity).
   struct EulerState {
@@ -29,7 +30,8 @@ class PaperPlant final : public Plant {
  private:
   void Publish();
 
-  Airframe airframe_;
+  Airframe airframe_;  // mass and inertia change with SetMassProperties
+  RotorSet rotors_;
   Translation translation_;
   EulerState x_;
   RigidState state_;

@@ -4,34 +4,26 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <memory>
-#include <string>
+#include <utility>
 
 #include "model/airframe.h"
-#include "model/mixer.h"
+#include "model/loads.h"
+#include "model/rotor_speeds.h"
+#include "model/state.h"
 
 namespace xquad {
 
-/// State of the rigid body B in the world W (z up).
-struct RigidState {
-  Eigen::Vector3d p_WB_W{0.0, 0.0, 0.0};                     ///< position of the centre of mass [m]
-  Eigen::Vector3d v_WB_W{0.0, 0.0, 0.0};                     ///< linear velocity [m/s]
-  Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();  ///< attitude R_WB
-  Eigen::Vector3d w_WB_B{0.0, 0.0, 0.0};                     ///< body rates p, q, r [rad/s]
-};
-
-/// Frame in which the disturbance force is fixed.
-enum class ForceFrame { kWorld, kBody };
-
 /// What acts on the body over one step, held constant over it.
 struct PlantInput {
-  RotorSpeeds w_radps{};                  ///< applied rotor speeds [rad/s]
-  Eigen::Vector3d f_dist{0.0, 0.0, 0.0};  ///< disturbance force, in `dist_frame` [N]
-  ForceFrame dist_frame = ForceFrame::kWorld;
-  Eigen::Vector3d p_dist_B{0.0, 0.0, 0.0};  ///< point where it acts, body frame [m]
+  RotorSpeeds w_radps;  ///< applied rotor speeds [rad/s], one per rotor of the airframe
+  Loads loads;          ///< disturbance forces and torques of the step
 };
 
-/// How translation is treated (SPEC §4).
+/// How translation is treated: locked keeps the centre of mass where it started (rotation untouched).
 enum class Translation { kLocked, kFree };
+inline constexpr std::pair<Translation, const char*> kTranslationNames[] = {{Translation::kLocked, "locked"},
+                                                                            {Translation::kFree, "free"}};
+constexpr const auto& EnumNames(Translation) { return kTranslationNames; }
 
 /// A model of the airframe's rigid-body dynamics.
 class Plant {
@@ -43,10 +35,16 @@ class Plant {
   virtual void Step(const PlantInput& in, double dt_s) = 0;
   /// The current state.
   virtual const RigidState& state() const = 0;
+  /// Changes the mass and principal inertia from the next step on; the state is kept (the body's motion is
+  /// continuous). For disturbances that load or unload the airframe.
+  virtual void SetMassProperties(const MassProperties& m) = 0;
 };
 
 /// Plant names accepted by `physics.plant`.
 enum class PlantKind { kBullet, kRigid, kPaper };
+inline constexpr std::pair<PlantKind, const char*> kPlantNames[] = {
+    {PlantKind::kBullet, "bullet"}, {PlantKind::kRigid, "rigid"}, {PlantKind::kPaper, "paper"}};
+constexpr const auto& EnumNames(PlantKind) { return kPlantNames; }
 
 /// A new plant of the given kind for airframe `a`.
 std::unique_ptr<Plant> MakePlant(PlantKind kind, const Airframe& a, Translation translation);

@@ -24,9 +24,9 @@ RigidState Advance(const RigidState& x, const Derivative& d, double h) {
   return y;
 }
 
-Derivative Evaluate(const Airframe& a, bool locked, const PlantInput& in, const RigidState& x) {
+Derivative Evaluate(const Airframe& a, const RotorSet& rotors, bool locked, const PlantInput& in, const RigidState& x) {
   const Eigen::Matrix3d R_WB = x.q_WB.normalized().toRotationMatrix();
-  const BodyLoads loads = TotalLoads(a, in, R_WB);
+  const BodyLoads loads = TotalLoads(rotors, in, R_WB);
   const Eigen::Vector3d I(a.inertia_kgm2[0], a.inertia_kgm2[1], a.inertia_kgm2[2]);  // principal [kg m²]
   const Eigen::Vector3d& w = x.w_WB_B;
 
@@ -43,7 +43,8 @@ Derivative Evaluate(const Airframe& a, bool locked, const PlantInput& in, const 
 
 }  // namespace
 
-RigidPlant::RigidPlant(const Airframe& a, Translation translation) : airframe_(a), translation_(translation) {}
+RigidPlant::RigidPlant(const Airframe& a, Translation translation)
+    : airframe_(a), rotors_(Rotors(a)), translation_(translation) {}
 
 void RigidPlant::Reset(const RigidState& s) {
   state_ = s;
@@ -52,9 +53,18 @@ void RigidPlant::Reset(const RigidState& s) {
 
 void RigidPlant::Step(const PlantInput& in, double dt_s) {
   const bool locked = translation_ == Translation::kLocked;
-  const auto f = [&](const RigidState& x) { return Evaluate(airframe_, locked, in, x); };
+  const auto f = [&](const RigidState& x) { return Evaluate(airframe_, rotors_, locked, in, x); };
   state_ = Rk4Step(state_, dt_s, f, Advance);
   state_.q_WB.normalize();
+}
+
+}  // namespace xquad
+
+namespace xquad {
+
+void RigidPlant::SetMassProperties(const MassProperties& m) {
+  airframe_.mass_kg = m.mass_kg;
+  airframe_.inertia_kgm2 = {m.inertia_kgm2.x(), m.inertia_kgm2.y(), m.inertia_kgm2.z()};
 }
 
 }  // namespace xquad

@@ -16,9 +16,11 @@ class RigidPlant final : public Plant {
   void Reset(const RigidState& s) override;
   void Step(const PlantInput& in, double dt_s) override;
   const RigidState& state() const override { return state_; }
+  void SetMassProperties(const MassProperties& m) override;
 
  private:
-  Airframe airframe_;
+  Airframe airframe_;  // mass and inertia change with SetMassProperties
+  RotorSet rotors_;
   Translation translation_;
   RigidState state_;
 };

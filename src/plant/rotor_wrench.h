@@ -9,13 +9,10 @@
 namespace xquad {
 
 /// Thrust of one rotor along body +z, kt w² [N].
-double RotorThrustN(const Airframe& a, double w_radps);
+inline double RotorThrustN(const Rotor& r, double w_radps) { return r.kt_Ns2 * w_radps * w_radps; }
 
-/// Reaction (drag) torque of rotor i about body +z, -s_i kd w² [N m].
-double RotorDragTorqueNm(const Airframe& a, int i, double w_radps);
-
-/// The disturbance force expressed in world axes, given the attitude R_WB [N].
-Eigen::Vector3d DisturbanceForce_W(const PlantInput& in, const Eigen::Matrix3d& R_WB);
+/// Reaction (drag) torque of one rotor about body +z, -s kd w² [N m].
+inline double RotorDragTorqueNm(const Rotor& r, double w_radps) { return -r.spin * r.kd_Nms2 * w_radps * w_radps; }
 
 /// Sum of rotor and disturbance loads (gravity excluded) at the centre of mass.
 struct BodyLoads {
@@ -23,8 +20,8 @@ struct BodyLoads {
   Eigen::Vector3d tau_B{0.0, 0.0, 0.0};  ///< total torque about the centre of mass, body axes [N m]
 };
 
-/// Loads of rotors (thrust at r_i, drag about z) and of the offset disturbance force.
+/// Loads of the rotors (thrust at their hubs, drag about z) and of the disturbance loads, summed.
 /// For plants that integrate the equations themselves; the Bullet plant applies each force at its point.
-BodyLoads TotalLoads(const Airframe& a, const PlantInput& in, const Eigen::Matrix3d& R_WB);
+BodyLoads TotalLoads(const RotorSet& rotors, const PlantInput& in, const Eigen::Matrix3d& R_WB);
 
 }  // namespace xquad

@@ -9,18 +9,20 @@
 #include <limits>
 #include <type_traits>
 
-#include "scenario/input_error.h"
-#include "scenario/suggest.h"
-#include "scenario/yaml_tree.h"
+#include <Eigen/LU>
+
+#include "config/decode.h"
+#include "config/input_error.h"
+#include "config/yaml_tree.h"
+#include "disturbance/point_force.h"
 
 namespace xquad {
 namespace {
 
 namespace fs = std::filesystem;
-using Json = nlohmann::ordered_json;
 
 constexpr const char* kDefaultScenario =
-    R"(# Embedded default: the paper's sine case under PDAFC, Csens 0.18, paper form (SPEC §8).
+    R"(# Embedded default: the paper's sine case under PDAFC, Csens 0.18, paper form.
 name: default
 duration_s: 15
 model: tamami2014.yaml
@@ -28,126 +30,6 @@ physics: {plant: bullet, dt_s: 0.001, translation: locked}
 controller: {type: pd_afc, afc: {form: paper, csens: 0.18}}
 disturbance: {waveform: sine, amplitude_N: 0.2, frequency_Hz: 0.4, offset_m: [0.0, 0.190]}
 )";
-
-// ---- Decoding: one visitor per struct (its Fields), leaf decoders below. ----
-
-class Decoder {
- public:
-  explicit Decoder(const YamlTree& tree) : tree_(tree) {}
-
-  [[noreturn]] void Fail(const std::string& path, const std::string& what) const {
-    throw InputError(fmt::format("error: {}: {}: {}", tree_.Where(path), path, what));
-  }
-  std::string Where(const std::string& path) const { return tree_.Where(path); }
-  [[noreturn]] void FailAt(const YAML::Node& n, const std::string& path, const std::string& what) const {
-    throw InputError(fmt::format("error: {}: {}: {}", tree_.WhereAt(path, n.Mark()), path, what));
-  }
-
-  void Decode(const YAML::Node& n, const std::string& path, double& out) const {
-    if (!n.IsScalar()) Fail(path, "expected a number");
-    try {
-      out = n.as<double>();
-    } catch (const YAML::Exception&) {
-      Fail(path, fmt::format("expected a number, got '{}'", n.Scalar()));
-    }
-    if (!std::isfinite(out)) Fail(path, "expected a finite number");
-  }
-
-  void Decode(const YAML::Node& n, const std::string& path, int& out) const {
-    long long v = DecodeInteger(n, path);
-    if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max()) Fail(path, "out of range");
-    out = static_cast<int>(v);
-  }
-
-  void Decode(const YAML::Node& n, const std::string& path, std::uint64_t& out) const {
-    long long v = DecodeInteger(n, path);
-    if (v < 0) Fail(path, "expected a non-negative integer");
-    out = static_cast<std::uint64_t>(v);
-  }
-
-  void Decode(const YAML::Node& n, const std::string& path, std::string& out) const {
-    if (!n.IsScalar()) Fail(path, "expected a string");
-    out = n.Scalar();
-  }
-
-  template <size_t N>
-  void Decode(const YAML::Node& n, const std::string& path, std::array<double, N>& out) const {
-    if (!n.IsSequence() || n.size() != N) Fail(path, fmt::format("expected a list of {} numbers", N));
-    for (size_t i = 0; i < N; ++i) Decode(n[i], fmt::format("{}[{}]", path, i), out[i]);
-  }
-
-  template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
-  void Decode(const YAML::Node& n, const std::string& path, E& out) const {
-    std::vector<std::string> allowed;
-    for (const auto& [value, name] : EnumNames(E{})) {
-      if (n.IsScalar() && n.Scalar() == name) {
-        out = value;
-        return;
-      }
-      allowed.emplace_back(name);
-    }
-    Fail(path, fmt::format("expected one of {}{}", fmt::join(allowed, ", "),
-                           n.IsScalar() ? fmt::format(", got '{}'", n.Scalar()) : std::string()));
-  }
-
-  template <class S, std::enable_if_t<std::is_class_v<S>, int> = 0>
-  void Decode(const YAML::Node& n, const std::string& path, S& out) const {
-    if (n.IsNull()) return;  // an empty section keeps its defaults
-    if (!n.IsMap()) Fail(path, "expected a map of keys");
-    std::vector<std::string> known;
-    S::Fields(out, [&](const char* key, auto&) { known.emplace_back(key); });
-    std::vector<std::string> seen;
-    for (const auto& kv : n) {
-      if (!kv.first.IsScalar()) FailAt(kv.first, path, "a key must be a plain name, not a list or map");
-      const std::string key = kv.first.Scalar();
-      const std::string sub = path.empty() ? key : path + "." + key;
-      if (std::find(known.begin(), known.end(), key) == known.end()) Fail(sub, UnknownKeyMessage(key, known));
-      // yaml-cpp keeps the first of two equal keys; a silent pick is worse than an error.
-      if (std::find(seen.begin(), seen.end(), key) != seen.end()) FailAt(kv.first, sub, "the key is given twice");
-      seen.push_back(key);
-    }
-    S::Fields(out, [&](const char* key, auto& field) {
-      const YAML::Node& cn = n;
-      const YAML::Node child = cn[key];
-      if (child) Decode(child, path.empty() ? key : path + "." + key, field);
-    });
-  }
-
- private:
-  long long DecodeInteger(const YAML::Node& n, const std::string& path) const {
-    if (!n.IsScalar()) Fail(path, "expected an integer");
-    try {
-      return n.as<long long>();
-    } catch (const YAML::Exception&) {
-      Fail(path, fmt::format("expected an integer, got '{}'", n.Scalar()));
-    }
-  }
-
-  const YamlTree& tree_;
-};
-
-// ---- Encoding: the same visitors, to JSON. ----
-
-Json Encode(double v) { return v; }
-Json Encode(int v) { return v; }
-Json Encode(std::uint64_t v) { return v; }
-Json Encode(const std::string& v) { return v; }
-template <size_t N>
-Json Encode(const std::array<double, N>& v) {
-  return Json(v);
-}
-template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
-Json Encode(E v) {
-  for (const auto& [value, name] : EnumNames(E{}))
-    if (value == v) return name;
-  return nullptr;
-}
-template <class S, std::enable_if_t<std::is_class_v<S>, int> = 0>
-Json Encode(const S& s) {
-  Json j = Json::object();
-  S::Fields(s, [&](const char* key, const auto& field) { j[key] = Encode(field); });
-  return j;
-}
 
 // ---- Loading. ----
 
@@ -183,6 +65,114 @@ std::string ExpandModel(YamlTree* tree) {
   return path;
 }
 
+void ValidateRotors(const Airframe& a, const Decoder& d) {
+  if (a.layout == Layout::kCustom && a.rotors.empty()) d.Fail("model.layout", "custom needs a `rotors:` list");
+  if (a.rotors.size() > static_cast<size_t>(kMaxRotors)) {
+    d.Fail("model.rotors", fmt::format("{} rotors; at most {}", a.rotors.size(), kMaxRotors));
+  }
+  for (size_t i = 0; i < a.rotors.size(); ++i) {
+    const std::string at = fmt::format("model.rotors.{}", i);
+    if (!(a.rotors[i].kt_Ns2 >= 0.0)) d.Fail(at + ".kt_Ns2", "must be >= 0 (0: the airframe's kt_Ns2)");
+    if (!(a.rotors[i].kd_Nms2 >= 0.0)) d.Fail(at + ".kd_Nms2", "must be >= 0 (0: the airframe's kd_Nms2)");
+  }
+  // The mixer needs every thrust and torque reachable: the allocation must have rank 4.
+  const AllocationMatrix A = Allocation(a);
+  const Eigen::Matrix4d AAt = A * A.transpose();
+  const Eigen::Vector4d scale = AAt.diagonal().cwiseSqrt().cwiseInverse();  // rows to unit length
+  const Eigen::Matrix4d normalised = scale.asDiagonal() * AAt * scale.asDiagonal();
+  // Rank on the row-normalised Gram matrix; 1e-9 is far above rounding (1e-16) and far below any real airframe.
+  Eigen::FullPivLU<Eigen::Matrix4d> lu(normalised);
+  lu.setThreshold(1e-9);
+  if (lu.rank() < 4) {
+    d.Fail(a.rotors.empty() ? "model.layout" : "model.rotors",
+           fmt::format("these {} rotors cannot produce every thrust and torque (the allocation has rank {} < 4)",
+                       A.cols(), lu.rank()));
+  }
+}
+
+void ValidateReference(const ReferenceConfig& r, const Decoder& d) {
+  for (int axis = 0; axis < 3; ++axis) {
+    double last_t = -std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < r.steps.size(); ++i) {
+      if (static_cast<int>(r.steps[i].axis) != axis) continue;
+      if (!(r.steps[i].t_s > last_t)) {
+        d.Fail(fmt::format("reference.steps.{}.t_s", i), "the steps of one axis must be in increasing time order");
+      }
+      last_t = r.steps[i].t_s;
+    }
+  }
+  for (size_t i = 0; i < r.sines.size(); ++i) {
+    if (!(r.sines[i].frequency_Hz >= 0.0)) d.Fail(fmt::format("reference.sines.{}.frequency_Hz", i), "must be >= 0");
+  }
+}
+
+// `controller`: type and rate_Hz here, the rest by the type's registry row.
+ControllerSpec DecodeControllerSection(const Decoder& d, const YamlTree& tree, const Airframe& a) {
+  ControllerSpec c;
+  const YAML::Node n = tree.Find("controller");
+  const YAML::Node node = n && !n.IsNull() ? n : YAML::Node(YAML::NodeType::Map);
+  if (!node.IsMap()) d.Fail("controller", "expected a map of keys");
+  if (node["type"]) d.Decode(node["type"], "controller.type", c.type);
+  if (node["rate_Hz"]) d.Decode(node["rate_Hz"], "controller.rate_Hz", c.rate_Hz);
+  const ControllerRow* row = FindControllerType(c.type);
+  if (row == nullptr) {
+    std::vector<std::string> names;
+    for (const ControllerRow& r : ControllerTypes()) names.emplace_back(r.type);
+    d.Fail("controller.type", fmt::format("unknown controller type '{}' (registered: {})", c.type, fmt::join(names, ", ")));
+  }
+  c.params = DecodeController(d, node, "controller", *row, a, {"type", "rate_Hz"});
+  return c;
+}
+
+// One entry of `disturbances:` (its `type` picks the registry row).
+DisturbanceSpec DecodeDisturbanceEntry(const Decoder& d, const YAML::Node& n, const std::string& path) {
+  if (!n.IsMap()) d.Fail(path, "expected a map of keys with a `type`");
+  if (!n["type"]) d.Fail(path, "missing `type`");
+  DisturbanceSpec spec;
+  d.Decode(n["type"], JoinPath(path, "type"), spec.type);
+  const DisturbanceRow* row = FindDisturbanceType(spec.type);
+  if (row == nullptr) {
+    std::vector<std::string> names;
+    for (const DisturbanceRow& r : DisturbanceTypes()) names.emplace_back(r.type);
+    d.Fail(JoinPath(path, "type"),
+           fmt::format("unknown disturbance type '{}' (registered: {})", spec.type, fmt::join(names, ", ")));
+  }
+  Decoder typed = d;
+  const std::string type_key = JoinPath(path, "type");
+  typed.SetTolerated([type_key](const std::string& p) -> std::optional<std::string> {
+    if (p == type_key) return std::string();
+    return std::nullopt;
+  });
+  spec.params = row->decode(typed, n, path);
+  return spec;
+}
+
+// The most disturbance entries a scenario may list (each adds at most a few loads a step; see kMaxLoads).
+constexpr size_t kMaxDisturbances = 16;
+
+// `disturbance:` (one point force, the shorthand) or `disturbances:` (a list of typed entries); not both.
+void DecodeDisturbances(const Decoder& d, const YamlTree& tree, Scenario* s) {
+  const YAML::Node one = tree.Find("disturbance");
+  const YAML::Node list = tree.Find("disturbances");
+  if (one && list) {
+    d.Fail("disturbances", fmt::format("give either `disturbance:` (one point force, at {}) or `disturbances:` (a "
+                                       "list), not both",
+                                       d.Where("disturbance")));
+  }
+  s->disturbances.clear();
+  if (list) {
+    s->disturbance_shorthand = false;
+    if (list.IsNull()) return;
+    if (!list.IsSequence()) d.Fail("disturbances", "expected a list of entries, each with a `type`");
+    if (list.size() > kMaxDisturbances) d.Fail("disturbances", fmt::format("{} entries; at most {}", list.size(), kMaxDisturbances));
+    for (size_t i = 0; i < list.size(); ++i) s->disturbances.push_back(DecodeDisturbanceEntry(d, list[i], fmt::format("disturbances.{}", i)));
+    return;
+  }
+  s->disturbance_shorthand = true;
+  const YAML::Node none(YAML::NodeType::Map);
+  s->disturbances.push_back({"point_force", MakePointForceParams(DecodePointForce(d, one ? one : none, "disturbance"))});
+}
+
 void Validate(const Scenario& s, const Decoder& d) {
   auto positive = [&](double v, const std::string& path) {
     if (!(v > 0.0)) d.Fail(path, fmt::format("must be > 0 (got {})", v));
@@ -205,9 +195,9 @@ void Validate(const Scenario& s, const Decoder& d) {
                                      "(physics.dt_s = {} from {})",
                                      steps, s.physics.dt_s, d.Where("physics.dt_s")));
   }
-  // The metrics keep every step's error (24 bytes a step): 1e8 steps is 2.4 GB, a day of flight at 1 ms.
-  if (steps > 1e8)
-    d.Fail("duration_s", fmt::format("{} physics steps; at most 1e8 (raise dt_s or shorten the run)", steps));
+  // Step numbers and times stay exact in a double up to 2^53; 1e15 steps is 30 000 years at 1 ms.
+  if (steps > 1e15)
+    d.Fail("duration_s", fmt::format("{} physics steps; at most 1e15 (raise dt_s or shorten the run)", steps));
   positive(s.model.mass_kg, "model.mass_kg");
   positive(s.model.arm_m, "model.arm_m");
   positive(s.model.kt_Ns2, "model.kt_Ns2");
@@ -225,21 +215,12 @@ void Validate(const Scenario& s, const Decoder& d) {
                                                1.0 / s.physics.dt_s, period_steps));
     }
   }
-  const AfcConfig& afc = s.controller.afc;
-  if (!(afc.csens >= 0.0 && afc.csens <= 1.0)) {
-    d.Fail("controller.afc.csens", fmt::format("must lie in [0, 1] (got {})", afc.csens));
-  }
-  if (!(afc.gain >= 0.0 && afc.gain <= 1.0)) {
-    d.Fail("controller.afc.gain", fmt::format("must lie in [0, 1] (got {})", afc.gain));
-  }
-  positive(afc.inertia_scale, "controller.afc.inertia_scale");
-  non_negative(afc.filter_hz, "controller.afc.filter_hz");
-  non_negative(s.disturbance.frequency_Hz, "disturbance.frequency_Hz");
-  non_negative(s.disturbance.length_s, "disturbance.length_s");
   non_negative(s.sensors.gyro_noise_radps, "sensors.gyro_noise_radps");
   if (std::abs(s.initial.pitch_rad) >= M_PI / 2) d.Fail("initial.pitch_rad", "must lie in (-pi/2, pi/2)");
   if (s.output.log_every < 1) d.Fail("output.log_every", fmt::format("must be >= 1 (got {})", s.output.log_every));
   positive(s.metrics.band_rad, "metrics.band_rad");
+  ValidateRotors(s.model, d);
+  ValidateReference(s.reference, d);
 }
 
 }  // namespace
@@ -266,14 +247,64 @@ Scenario LoadScenario(const std::string& path, const std::vector<Override>& over
   }
 
   Scenario s;
-  const Decoder decoder(tree);
+  Decoder decoder(tree, &s.warnings);
+  // The sections decoded by registries are decoded after the rest, with the airframe known.
+  decoder.SetTolerated([](const std::string& key) -> std::optional<std::string> {
+    if (key == "controller" || key == "disturbance" || key == "disturbances") return std::string();
+    return std::nullopt;
+  });
   decoder.Decode(tree.root(), "", s);
+  const Decoder strict(tree, &s.warnings);
+  // `rotors:` makes the layout custom; a named layout beside a list is a contradiction.
+  if (!s.model.rotors.empty()) {
+    if (tree.Find("model.layout") && s.model.layout != Layout::kCustom) {
+      strict.Fail("model.layout", "a model that lists `rotors:` has layout custom (or none)");
+    }
+    s.model.layout = Layout::kCustom;
+  }
   s.model_file = model_file;
-  Validate(s, decoder);
+  s.controller = DecodeControllerSection(strict, tree, s.model);
+  DecodeDisturbances(strict, tree, &s);
+  Validate(s, strict);
   return s;
 }
 
-nlohmann::ordered_json ScenarioToJson(const Scenario& s) { return Encode(s); }
+nlohmann::ordered_json ScenarioToJson(const Scenario& s) {
+  // Fields' keys in order, with the registry sections after `model`.
+  Json out = Json::object();
+  const Json fields = Encode(s);
+  for (auto& [key, value] : fields.items()) {
+    out[key] = value;
+    if (key != "model") continue;
+    Json c = {{"type", s.controller.type}, {"rate_Hz", s.controller.rate_Hz}};
+    if (s.controller.params) c.update(s.controller.params->ToJson());
+    out["controller"] = c;
+    if (s.disturbance_shorthand && s.disturbances.size() == 1 && s.disturbances[0].type == "point_force") {
+      out["disturbance"] = s.disturbances[0].params->ToJson();
+    } else {
+      Json list = Json::array();
+      for (const DisturbanceSpec& e : s.disturbances) {
+        Json j = {{"type", e.type}};
+        j.update(e.params->ToJson());
+        list.push_back(j);
+      }
+      out["disturbances"] = list;
+    }
+  }
+  return out;
+}
+
+std::unique_ptr<Controller> MakeController(const Scenario& s) {
+  ControllerContext c;
+  c.airframe = s.model;
+  c.altitude_hold = s.physics.translation == Translation::kFree;
+  c.control_dt_s = static_cast<double>(ControlPeriodSteps(s)) * s.physics.dt_s;
+  return s.controller.params->Make(c);
+}
+
+long long ControlPeriodSteps(const Scenario& s) {
+  return s.controller.rate_Hz > 0.0 ? std::max(1LL, std::llround(1.0 / (s.controller.rate_Hz * s.physics.dt_s))) : 1;
+}
 
 long long StepCount(const Scenario& s) { return std::llround(s.duration_s / s.physics.dt_s); }
 

@@ -8,21 +8,15 @@
 #include <utility>
 #include <vector>
 
-#include "control/afc.h"
-#include "control/controller.h"
-#include "disturbance/disturbance.h"
+#include <memory>
+
+#include "control/controller_registry.h"
+#include "control/reference.h"
+#include "disturbance/disturbance_registry.h"
 #include "model/airframe.h"
 #include "plant/plant.h"
 
 namespace xquad {
-
-inline constexpr std::pair<PlantKind, const char*> kPlantNames[] = {
-    {PlantKind::kBullet, "bullet"}, {PlantKind::kRigid, "rigid"}, {PlantKind::kPaper, "paper"}};
-constexpr const auto& EnumNames(PlantKind) { return kPlantNames; }
-
-inline constexpr std::pair<Translation, const char*> kTranslationNames[] = {{Translation::kLocked, "locked"},
-                                                                            {Translation::kFree, "free"}};
-constexpr const auto& EnumNames(Translation) { return kTranslationNames; }
 
 struct PhysicsConfig {
   PlantKind plant = PlantKind::kBullet;
@@ -82,20 +76,36 @@ struct MetricsConfig {
   }
 };
 
+/// `controller`: the type (a row of the controller registry), its decoded config, and the control rate.
+struct ControllerSpec {
+  std::string type = "pd";
+  double rate_Hz = 0.0;  ///< control rate [Hz]; 0 = every physics step; lower holds the output between updates
+  std::shared_ptr<const ControllerParams> params;  ///< the row's config; set by LoadScenario
+};
+
+/// One entry of `disturbances:`: its type (a row of the disturbance registry) and decoded config.
+struct DisturbanceSpec {
+  std::string type;
+  std::shared_ptr<const DisturbanceParams> params;
+};
+
 struct Scenario {
   std::string name = "default";
   double duration_s = 15.0;  ///< simulated time [s]
   std::uint64_t seed = 0;    ///< seeds every random number of the run
   PhysicsConfig physics;
   Airframe model;
-  ControllerConfig controller;
-  DisturbanceConfig disturbance;
+  ControllerSpec controller;                  ///< decoded by the registry (not in Fields)
+  std::vector<DisturbanceSpec> disturbances;  ///< decoded by the registry (not in Fields)
+  ReferenceConfig reference;
   SensorsConfig sensors;
   InitialConfig initial;
   OutputConfig output;
   MetricsConfig metrics;
 
   std::string model_file;  ///< where `model` was read from; empty when inline (not a key)
+  bool disturbance_shorthand = true;  ///< given as the single `disturbance:` map (written back the same way)
+  std::vector<std::string> warnings;  ///< keys accepted but not used, for the command to print (not a key)
 
   template <class Self, class F>
   static void Fields(Self& s, F&& f) {
@@ -104,8 +114,7 @@ struct Scenario {
     f("seed", s.seed);
     f("physics", s.physics);
     f("model", s.model);
-    f("controller", s.controller);
-    f("disturbance", s.disturbance);
+    f("reference", s.reference);
     f("sensors", s.sensors);
     f("initial", s.initial);
     f("output", s.output);
@@ -123,6 +132,9 @@ struct Override {
 /// Splits "key.path=value" into an Override; throws InputError when there is no '='.
 Override ParseOverride(const std::string& text);
 
+/// The controller the scenario names, built for its airframe model and control period.
+std::unique_ptr<Controller> MakeController(const Scenario& s);
+
 /// Loads a scenario file (or, with an empty path, the embedded default), applies the overrides and
 /// checks every key and value. Throws InputError naming file:line:col (or --set) and the key.
 Scenario LoadScenario(const std::string& path, const std::vector<Override>& overrides);
@@ -132,6 +144,9 @@ const char* DefaultScenarioYaml();
 
 /// The fully resolved scenario as JSON (every key, defaults included).
 nlohmann::ordered_json ScenarioToJson(const Scenario& s);
+
+/// Physics steps between control updates: 1, or round(1 / (rate_Hz dt_s)) when controller.rate_Hz is set.
+long long ControlPeriodSteps(const Scenario& s);
 
 /// Number of physics steps of the run: round(duration_s / dt_s).
 long long StepCount(const Scenario& s);

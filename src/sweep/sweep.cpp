@@ -19,8 +19,8 @@
 #include "io/output_dir.h"
 #include "io/progress.h"
 #include "io/text_file.h"
-#include "scenario/input_error.h"
-#include "scenario/suggest.h"
+#include "config/input_error.h"
+#include "config/suggest.h"
 #include "sim/parallel_for.h"
 
 namespace xquad {
@@ -221,7 +221,7 @@ SweepSummary RunSweep(const Sweep& sweep, const SweepOptions& opt, const std::at
   for (long long i = opt.shard_index; i < n; i += opt.shard_count) cases.push_back(i);
   const long long m = static_cast<long long>(cases.size());
   const std::string out_dir = opt.out_dir.empty() ? (fs::path("results") / sweep.name).string() : opt.out_dir;
-  OutputDir out(out_dir);  // a bad --out fails here, before hours of runs
+  OutputDir out(out_dir, "--out");  // a bad --out fails here, before hours of runs
 
   std::vector<RunResult> results(static_cast<size_t>(m));
   Progress progress(fmt::format("sweep {}", sweep.name), m, "cases", opt.progress);
@@ -271,8 +271,7 @@ void MergeSweepResults(const std::vector<std::string>& shard_dirs, const std::st
       throw InputError(fmt::format("error: --out: {}: is one of the shard folders; merge into a new folder", out_dir));
     }
   }
-  using Json = nlohmann::json;
-  Json first;
+  nlohmann::json first;
   std::string header;
   std::map<long long, std::string> rows;  // case -> its results.csv line
   for (const std::string& dir : shard_dirs) {
@@ -281,12 +280,12 @@ void MergeSweepResults(const std::vector<std::string>& shard_dirs, const std::st
     if (!fs::is_regular_file(record_path) || !fs::is_regular_file(csv_path)) {
       throw InputError(fmt::format("error: {}: not a sweep result folder (needs sweep.json and results.csv)", dir));
     }
-    Json record;
+    nlohmann::json record;
     try {
-      record = Json::parse(ReadTextFile(record_path));
+      record = nlohmann::json::parse(ReadTextFile(record_path));
       (void)record.at("fingerprint").get<std::string>();
       (void)record.at("case_count").get<long long>();
-    } catch (const Json::exception& e) {
+    } catch (const nlohmann::json::exception& e) {
       throw InputError(fmt::format("error: {}: not a sweep record: {}", record_path, e.what()));
     }
     if (first.is_null()) first = record;
@@ -324,7 +323,7 @@ void MergeSweepResults(const std::vector<std::string>& shard_dirs, const std::st
     csv += line + "\n";
     cases.push_back(c);
   }
-  OutputDir out(out_dir);
+  OutputDir out(out_dir, "--out");
   WriteTextFile(out.Staged("results.csv"), csv);
   WriteTextFile(out.Staged("sweep.json"), ShardRecord(first.value("sweep", ""), first["fingerprint"], n, 0, 1, cases));
   out.Commit();

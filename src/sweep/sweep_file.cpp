@@ -12,8 +12,8 @@
 #include <utility>
 
 #include "io/csv.h"
-#include "scenario/input_error.h"
-#include "scenario/suggest.h"
+#include "config/input_error.h"
+#include "config/suggest.h"
 
 namespace xquad {
 namespace {

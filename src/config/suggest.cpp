@@ -1,4 +1,4 @@
-#include "scenario/suggest.h"
+#include "config/suggest.h"
 
 #include <fmt/format.h>
 

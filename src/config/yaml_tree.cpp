@@ -1,12 +1,14 @@
-#include "scenario/yaml_tree.h"
+#include "config/yaml_tree.h"
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <sstream>
 #include <vector>
 
-#include "scenario/input_error.h"
+#include "config/input_error.h"
 
 namespace xquad {
 namespace {
@@ -23,6 +25,14 @@ std::vector<std::string> SplitPath(const std::string& key_path) {
 bool IsPrefix(const std::string& prefix, const std::string& path) {
   return path == prefix || (path.size() > prefix.size() && path.compare(0, prefix.size(), prefix) == 0 &&
                             (path[prefix.size()] == '.' || path[prefix.size()] == '['));
+}
+
+// A list index: digits only, no sign, no leading zeros but "0".
+bool ParseIndex(const std::string& part, size_t* index) {
+  if (part.empty() || part.size() > 9 || !std::all_of(part.begin(), part.end(), ::isdigit)) return false;
+  if (part.size() > 1 && part[0] == '0') return false;
+  *index = std::stoul(part);
+  return true;
 }
 
 std::string Location(const std::string& source, const YAML::Mark& mark) {
@@ -70,19 +80,45 @@ void YamlTree::Set(const std::string& key_path, const std::string& yaml_value, c
   }
   YAML::Node node = root_;
   std::string walked;
+  // An entry of a list is addressed by its 0-based index: disturbances.1.amplitude_N.
+  auto entry = [&](const std::string& part, const std::string& at) {
+    size_t index = 0;
+    if (!ParseIndex(part, &index)) {
+      throw InputError(fmt::format("error: {}: {}: {} is a list: expected an entry's index, got '{}'", source,
+                                   key_path, at, part));
+    }
+    if (index >= node.size()) {
+      throw InputError(fmt::format("error: {}: {}: index {} is past the end of {} ({} entries)", source, key_path,
+                                   index, at, node.size()));
+    }
+    return index;
+  };
   for (size_t i = 0; i + 1 < parts.size(); ++i) {
+    const std::string parent = walked;
     walked += (i ? "." : "") + parts[i];
-    YAML::Node next = node[parts[i]];
-    if (!next || next.IsNull()) {
-      node[parts[i]] = YAML::Node(YAML::NodeType::Map);
-      next = node[parts[i]];
-      sources_[walked] = {source, false};  // a map the override created: errors about it point at the override
-    } else if (!next.IsMap()) {
-      throw InputError(fmt::format("error: {}: {}: {} holds a value, not a map of keys", source, key_path, walked));
+    YAML::Node next;  // bound with reset: Node's operator= would copy into the node, not rebind it
+    if (node.IsSequence()) {
+      next.reset(node[entry(parts[i], parent)]);
+      if (!next.IsMap()) {
+        throw InputError(fmt::format("error: {}: {}: {} holds a value, not a map of keys", source, key_path, walked));
+      }
+    } else {
+      next.reset(node[parts[i]]);
+      if (!next || next.IsNull()) {
+        node[parts[i]] = YAML::Node(YAML::NodeType::Map);
+        next.reset(node[parts[i]]);
+        sources_[walked] = {source, false};  // a map the override created: errors about it point at the override
+      } else if (!next.IsMap() && !next.IsSequence()) {
+        throw InputError(fmt::format("error: {}: {}: {} holds a value, not a map of keys", source, key_path, walked));
+      }
     }
     node.reset(next);
   }
-  node[parts.back()] = value;
+  if (node.IsSequence()) {
+    node[entry(parts.back(), walked)] = value;
+  } else {
+    node[parts.back()] = value;
+  }
   for (auto it = sources_.begin(); it != sources_.end();) {
     it = IsPrefix(key_path, it->first) ? sources_.erase(it) : std::next(it);
   }
@@ -102,9 +138,11 @@ YAML::Node YamlTree::Find(const std::string& key_path) const {
   YAML::Node cur;
   cur.reset(root_);
   for (const std::string& p : SplitPath(key_path)) {
-    if (!cur.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
     const YAML::Node& c = cur;
-    const YAML::Node next = c[p];
+    size_t index = 0;
+    const bool entry = cur.IsSequence() && ParseIndex(p, &index) && index < cur.size();
+    if (!entry && !cur.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+    const YAML::Node next = entry ? c[index] : c[p];  // a missing key gives an invalid node
     if (!next) return YAML::Node(YAML::NodeType::Undefined);
     cur.reset(next);
   }

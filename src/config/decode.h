@@ -1,0 +1,214 @@
+#pragma once
+// Plain config structs from YAML and back to JSON. A struct lists its keys once, in a static
+// `Fields(self, f)` that calls f(key, member) per key; Decoder and Encode walk that list, so a key is named in
+// one place. Every error names where the value came from (FILE:LINE:COL or --set) and its key path.
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "config/input_error.h"
+#include "config/suggest.h"
+#include "config/yaml_tree.h"
+
+namespace xquad {
+
+/// Whether T lists its keys with a static Fields(self, f).
+struct AnyField {
+  template <class U>
+  void operator()(const char*, U&) const {}
+};
+template <class T, class = void>
+struct HasFields : std::false_type {};
+template <class T>
+struct HasFields<T, std::void_t<decltype(T::Fields(std::declval<T&>(), AnyField{}))>> : std::true_type {};
+
+/// `prefix.key`, or `key` at the top.
+inline std::string JoinPath(const std::string& prefix, const std::string& key) {
+  return prefix.empty() ? key : prefix + "." + key;
+}
+
+/// Decodes YAML nodes of a YamlTree into config structs, located errors on bad input.
+class Decoder {
+ public:
+  /// `warnings` (optional) collects messages about keys accepted but not used.
+  explicit Decoder(const YamlTree& tree, std::vector<std::string>* warnings = nullptr)
+      : tree_(tree), warnings_(warnings) {}
+
+  /// Keys that are not this struct's but are known elsewhere are accepted instead of being errors:
+  /// `tolerated(path)` returns nullopt for an unknown key, "" for a key read by someone else (accepted
+  /// silently), or a name (accepted with a warning that it is used by that name and ignored here).
+  void SetTolerated(std::function<std::optional<std::string>(const std::string& path)> tolerated) {
+    tolerated_ = std::move(tolerated);
+  }
+
+  [[noreturn]] void Fail(const std::string& path, const std::string& what) const {
+    throw InputError(fmt::format("error: {}: {}: {}", tree_.Where(path), path, what));
+  }
+  [[noreturn]] void FailAt(const YAML::Node& n, const std::string& path, const std::string& what) const {
+    throw InputError(fmt::format("error: {}: {}: {}", tree_.WhereAt(path, n.Mark()), path, what));
+  }
+  std::string Where(const std::string& path) const { return tree_.Where(path); }
+  const YamlTree& tree() const { return tree_; }
+  void Warn(const std::string& path, const std::string& what) const {
+    if (warnings_ != nullptr) warnings_->push_back(fmt::format("warning: {}: {}: {}", tree_.Where(path), path, what));
+  }
+
+  void Decode(const YAML::Node& n, const std::string& path, double& out) const {
+    if (!n.IsScalar()) Fail(path, "expected a number");
+    try {
+      out = n.as<double>();
+    } catch (const YAML::Exception&) {
+      Fail(path, fmt::format("expected a number, got '{}'", n.Scalar()));
+    }
+    if (!std::isfinite(out)) Fail(path, "expected a finite number");
+  }
+
+  void Decode(const YAML::Node& n, const std::string& path, int& out) const {
+    const long long v = DecodeInteger(n, path);
+    if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max()) Fail(path, "out of range");
+    out = static_cast<int>(v);
+  }
+
+  void Decode(const YAML::Node& n, const std::string& path, std::uint64_t& out) const {
+    const long long v = DecodeInteger(n, path);
+    if (v < 0) Fail(path, "expected a non-negative integer");
+    out = static_cast<std::uint64_t>(v);
+  }
+
+  void Decode(const YAML::Node& n, const std::string& path, std::string& out) const {
+    if (!n.IsScalar()) Fail(path, "expected a string");
+    out = n.Scalar();
+  }
+
+  template <size_t N>
+  void Decode(const YAML::Node& n, const std::string& path, std::array<double, N>& out) const {
+    if (!n.IsSequence() || n.size() != N) Fail(path, fmt::format("expected a list of {} numbers", N));
+    for (size_t i = 0; i < N; ++i) Decode(n[i], fmt::format("{}[{}]", path, i), out[i]);
+  }
+
+  /// A list of config structs; entry i is addressed as `path.i`.
+  template <class T>
+  void Decode(const YAML::Node& n, const std::string& path, std::vector<T>& out) const {
+    if (!n.IsSequence()) Fail(path, "expected a list");
+    out.assign(n.size(), T{});
+    for (size_t i = 0; i < n.size(); ++i) Decode(n[i], JoinPath(path, std::to_string(i)), out[i]);
+  }
+
+  template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
+  void Decode(const YAML::Node& n, const std::string& path, E& out) const {
+    std::vector<std::string> allowed;
+    for (const auto& [value, name] : EnumNames(E{})) {
+      if (n.IsScalar() && n.Scalar() == name) {
+        out = value;
+        return;
+      }
+      allowed.emplace_back(name);
+    }
+    Fail(path, fmt::format("expected one of {}{}", fmt::join(allowed, ", "),
+                           n.IsScalar() ? fmt::format(", got '{}'", n.Scalar()) : std::string()));
+  }
+
+  template <class S, std::enable_if_t<std::is_class_v<S>, int> = 0>
+  void Decode(const YAML::Node& n, const std::string& path, S& out) const {
+    if (n.IsNull()) return;  // an empty section keeps its defaults
+    std::vector<std::string> known;
+    S::Fields(out, [&](const char* key, auto&) { known.emplace_back(key); });
+    CheckKeys(n, path, known);
+    S::Fields(out, [&](const char* key, auto& field) {
+      const YAML::Node& cn = n;
+      const YAML::Node child = cn[key];
+      if (child) Decode(child, JoinPath(path, key), field);
+    });
+  }
+
+  /// Checks that `n` is a map whose keys are plain, distinct and in `known` (or tolerated, with a warning).
+  void CheckKeys(const YAML::Node& n, const std::string& path, const std::vector<std::string>& known) const {
+    if (!n.IsMap()) Fail(path, "expected a map of keys");
+    std::vector<std::string> seen;
+    for (const auto& kv : n) {
+      if (!kv.first.IsScalar()) FailAt(kv.first, path, "a key must be a plain name, not a list or map");
+      const std::string key = kv.first.Scalar();
+      const std::string sub = JoinPath(path, key);
+      // yaml-cpp keeps the first of two equal keys; a silent pick is worse than an error.
+      if (std::find(seen.begin(), seen.end(), key) != seen.end()) FailAt(kv.first, sub, "the key is given twice");
+      seen.push_back(key);
+      if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+      const std::optional<std::string> user = tolerated_ ? tolerated_(sub) : std::nullopt;
+      if (!user) Fail(sub, UnknownKeyMessage(key, known));
+      if (!user->empty()) Warn(sub, fmt::format("used by {}, ignored here", *user));
+    }
+  }
+
+ private:
+  long long DecodeInteger(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsScalar()) Fail(path, "expected an integer");
+    try {
+      return n.as<long long>();
+    } catch (const YAML::Exception&) {
+      Fail(path, fmt::format("expected an integer, got '{}'", n.Scalar()));
+    }
+  }
+
+  const YamlTree& tree_;
+  std::vector<std::string>* warnings_;
+  std::function<std::optional<std::string>(const std::string&)> tolerated_;
+};
+
+// ---- Encoding: the same Fields lists, to JSON. ----
+
+using Json = nlohmann::ordered_json;
+
+inline Json Encode(double v) { return v; }
+inline Json Encode(int v) { return v; }
+inline Json Encode(std::uint64_t v) { return v; }
+inline Json Encode(const std::string& v) { return v; }
+template <size_t N>
+Json Encode(const std::array<double, N>& v) {
+  return Json(v);
+}
+template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
+Json Encode(E v) {
+  for (const auto& [value, name] : EnumNames(E{}))
+    if (value == v) return name;
+  return nullptr;
+}
+template <class S, std::enable_if_t<std::is_class_v<S>, int> = 0>
+Json Encode(const S& s);
+template <class T>
+Json Encode(const std::vector<T>& v) {
+  Json j = Json::array();
+  for (const T& x : v) j.push_back(Encode(x));
+  return j;
+}
+template <class S, std::enable_if_t<std::is_class_v<S>, int>>
+Json Encode(const S& s) {
+  Json j = Json::object();
+  S::Fields(s, [&](const char* key, const auto& field) { j[key] = Encode(field); });
+  return j;
+}
+
+/// Every key path of S's Fields (maps and leaves), under `prefix`; for telling a known key from a typo.
+template <class S>
+void CollectKeyPaths(const std::string& prefix, std::vector<std::string>* out) {
+  S s{};
+  S::Fields(s, [&](const char* key, auto& field) {
+    using T = std::decay_t<decltype(field)>;
+    const std::string path = JoinPath(prefix, key);
+    out->push_back(path);
+    if constexpr (HasFields<T>::value) CollectKeyPaths<T>(path, out);
+  });
+}
+
+}  // namespace xquad

@@ -1,0 +1,42 @@
+#include "control/controller_registry.h"
+
+#include <algorithm>
+
+#include "control/pd_afc_controller.h"
+#include "control/pd_controller.h"
+
+namespace xquad {
+
+const std::vector<ControllerRow>& ControllerTypes() {
+  static const std::vector<ControllerRow> rows = {
+      PdControllerRow(),
+      PdAfcControllerRow(),
+  };
+  return rows;
+}
+
+const ControllerRow* FindControllerType(const std::string& type) {
+  for (const ControllerRow& r : ControllerTypes()) {
+    if (type == r.type) return &r;
+  }
+  return nullptr;
+}
+
+std::shared_ptr<const ControllerParams> DecodeController(const Decoder& d, const YAML::Node& n,
+                                                         const std::string& path, const ControllerRow& row,
+                                                         const Airframe& a, const std::vector<std::string>& skip) {
+  Decoder lenient = d;
+  lenient.SetTolerated([&](const std::string& key_path) -> std::optional<std::string> {
+    const std::string rel = key_path.substr(path.size() + 1);  // below `controller.`
+    if (std::find(skip.begin(), skip.end(), rel) != skip.end()) return std::string();
+    for (const ControllerRow& other : ControllerTypes()) {
+      if (&other == &row) continue;
+      const std::vector<std::string> keys = other.keys();
+      if (std::find(keys.begin(), keys.end(), rel) != keys.end()) return std::string(other.type);
+    }
+    return std::nullopt;
+  });
+  return row.decode(lenient, n, path, a);
+}
+
+}  // namespace xquad

@@ -1,0 +1,31 @@
+#include "disturbance/disturbance_registry.h"
+
+#include "disturbance/point_force.h"
+#include "disturbance/torque.h"
+
+namespace xquad {
+
+const std::vector<DisturbanceRow>& DisturbanceTypes() {
+  static const std::vector<DisturbanceRow> rows = {
+      PointForceRow(),
+      TorqueRow(),
+  };
+  return rows;
+}
+
+const DisturbanceRow* FindDisturbanceType(const std::string& type) {
+  for (const DisturbanceRow& r : DisturbanceTypes()) {
+    if (type == r.type) return &r;
+  }
+  return nullptr;
+}
+
+std::uint64_t DisturbanceSeed(std::uint64_t scenario_seed, int index) {
+  // SplitMix64 (Steele, Lea, Flood 2014) of seed + (index + 1)·golden gamma: well mixed, distinct per index.
+  std::uint64_t z = scenario_seed + 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(index + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+}  // namespace xquad

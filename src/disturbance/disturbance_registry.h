@@ -1,0 +1,40 @@
+#pragma once
+// The disturbance registry: one row per `disturbances[i].type`, each with its config decoder (located errors)
+// and its factory. A new disturbance type is one file with one row, plus that row's line in
+// disturbance_registry.cpp.
+
+#include <yaml-cpp/yaml.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "config/decode.h"
+#include "disturbance/load_source.h"
+
+namespace xquad {
+
+/// A disturbance entry's decoded config: written back out with the results, and able to build the source.
+class DisturbanceParams {
+ public:
+  virtual ~DisturbanceParams() = default;
+  /// The entry's keys (type excluded), resolved.
+  virtual Json ToJson() const = 0;
+  virtual std::unique_ptr<LoadSource> Make(const DisturbanceContext& c) const = 0;
+};
+
+/// One registered disturbance type.
+struct DisturbanceRow {
+  const char* type;     ///< the value of `type`
+  const char* summary;  ///< one line for --help
+  /// Decodes an entry's map (its `type` key is accepted and skipped). Errors are located by `d`.
+  std::shared_ptr<const DisturbanceParams> (*decode)(const Decoder& d, const YAML::Node& n, const std::string& path);
+};
+
+/// Every registered disturbance type, in the order --help lists them.
+const std::vector<DisturbanceRow>& DisturbanceTypes();
+
+/// The row of `type`, or nullptr.
+const DisturbanceRow* FindDisturbanceType(const std::string& type);
+
+}  // namespace xquad

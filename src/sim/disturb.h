@@ -1,0 +1,30 @@
+#pragma once
+// Pipeline stage 4, disturb: every entry of `disturbances:` adds its loads for the step, in list order, and
+// writes its log channels; the true disturbance torque comes from the same list the plants read.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "disturbance/load_source.h"
+#include "scenario/scenario.h"
+
+namespace xquad {
+
+class Disturbances {
+ public:
+  explicit Disturbances(const Scenario& s);
+  /// The channels of every entry, in list order, each name unique.
+  const std::vector<std::string>& channel_names() const { return names_; }
+  /// Clears `loads` and fills it for the step that starts at in.t_s; writes the channels into `channels`.
+  void Apply(const DisturbanceInput& in, Loads* loads, double* channels);
+  /// Lets each entry change the mass properties after a step; true when any did.
+  bool UpdateMassProperties(double t_s, MassProperties* m);
+
+ private:
+  std::vector<std::unique_ptr<LoadSource>> sources_;
+  std::vector<int> first_channel_;  // per source, its first channel's index in names_
+  std::vector<std::string> names_;
+};
+
+}  // namespace xquad
