@@ -5,7 +5,7 @@ set(XQUAD_TESTS
   airframe_test
   mixer_test
   attitude_test
-  disturbance_test
+  waveform_test
   bullet_plant_test
   pd_test
   metrics_test

@@ -12,6 +12,10 @@
 namespace xquad {
 namespace {
 
+using test::Resolved;
+using test::RowSpeeds;
+using test::Speeds;
+
 using test::PaperScenario;
 using test::RecordingSink;
 
@@ -28,7 +32,7 @@ void ExpectSameRuns(const Scenario& a, const Scenario& b) {
     ASSERT_EQ(x.attitude.pitch_rad, y.attitude.pitch_rad) << "step " << k;
     ASSERT_EQ(x.attitude.yaw_rad, y.attitude.yaw_rad) << "step " << k;
     ASSERT_EQ(x.w_WB_B, y.w_WB_B) << "step " << k;
-    for (int i = 0; i < kRotorCount; ++i) ASSERT_EQ(x.w_radps[i], y.w_radps[i]) << "step " << k;
+    ASSERT_EQ(RowSpeeds(sa, k), RowSpeeds(sb, k)) << "step " << k;
   }
   EXPECT_EQ(ra.roll.max_abs_error_rad, rb.roll.max_abs_error_rad);
   EXPECT_EQ(ra.roll.rms_error_rad, rb.roll.rms_error_rad);
@@ -65,12 +69,12 @@ TEST(PaperAfc, ReproducesEqs19To23OnOneStep) {
   a.arm_m = 0.25;
   a.inertia_kgm2 = {0.01, 0.01, 0.04};
   PaperAfc afc(a, 0.5);
-  const RotorSpeeds hover = {1000.0, 1000.0, 1000.0, 1000.0};
+  const RotorSpeeds hover = Speeds({1000.0, 1000.0, 1000.0, 1000.0});
   const Eigen::Vector2d w0 = afc.Update(Eigen::Vector3d(0.0, 0.0, 0.0), 0.001, hover);
   EXPECT_EQ(w0, Eigen::Vector2d(0.0, 0.0));
 
   const Eigen::Vector2d w1 =
-      afc.Update(Eigen::Vector3d(0.00226, -0.00026, 0.0), 0.001, {1010.0, 1000.0, 990.0, 1000.0});
+      afc.Update(Eigen::Vector3d(0.00226, -0.00026, 0.0), 0.001, Speeds({1010.0, 1000.0, 990.0, 1000.0}));
   // 1e-9: the inputs 0.00226 and 0.00026 are not exact in binary; their rounding (~1e-19) divided by dt and
   // scaled by sqrt's slope stays far below it.
   EXPECT_NEAR(afc.gamma_afc_radps2().x(), -2.25, 1e-9);
@@ -92,28 +96,27 @@ TEST(PaperAfc, StepLoopFeedsItThePreviousStepsAppliedSpeeds) {
                                               {"controller.afc.csens", "0.15"}});
   RecordingSink sink;
   ASSERT_EQ(Simulate(s, &sink).status, RunStatus::kOk);
-  PaperAfc replay(s.model, s.controller.afc.csens);
-  RotorSpeeds applied_before;
-  applied_before.fill(HoverSpeedRadps(s.model));       // before the first step: hover
+  PaperAfc replay(s.model, 0.15);
+  RotorSpeeds applied_before(4, HoverSpeedRadps(s.model));  // before the first step: hover
   for (size_t k = 0; k + 1 < sink.rows.size(); ++k) {  // the final row has no update
     const Eigen::Vector2d w_afc = replay.Update(sink.rows[k].w_WB_B, s.physics.dt_s, applied_before);
-    ASSERT_EQ(w_afc, sink.rows[k].w_afc_radps) << "step " << k;
-    applied_before = sink.rows[k].w_radps;
+    ASSERT_EQ(w_afc, Eigen::Vector2d(sink.At(k, "w_afc_roll_radps"), sink.At(k, "w_afc_pitch_radps"))) << "step " << k;
+    applied_before = RowSpeeds(sink, k);
   }
 }
 
-// The whole increment goes to each rotor (SPEC §4 step 6): w = 1000 + roll (+,+,-,-)·(-150) + pitch (-,+,+,-)·50
+// The whole increment goes to each rotor, with the differential's sign: w = 1000 + roll (+,+,-,-)·(-150) + pitch (-,+,+,-)·50
 // = (800, 900, 1200, 1100); a 1150 rad/s limit clamps rotor 3.
 TEST(PaperAfc, AddsWholeIncrementWithRollAndPitchPatternsThenClamps) {
-  RotorSpeeds w = {1000.0, 1000.0, 1000.0, 1000.0};
+  RotorSpeeds w = Speeds({1000.0, 1000.0, 1000.0, 1000.0});
   EXPECT_FALSE(AddAfcSpeeds({-150.0, 50.0}, 0.0, &w));
-  EXPECT_EQ(w, (RotorSpeeds{800.0, 900.0, 1200.0, 1100.0}));
-  RotorSpeeds v = {1000.0, 1000.0, 1000.0, 1000.0};
+  EXPECT_EQ(w, Speeds({800.0, 900.0, 1200.0, 1100.0}));
+  RotorSpeeds v = Speeds({1000.0, 1000.0, 1000.0, 1000.0});
   EXPECT_TRUE(AddAfcSpeeds({-150.0, 50.0}, 1150.0, &v));
-  EXPECT_EQ(v, (RotorSpeeds{800.0, 900.0, 1150.0, 1100.0}));
+  EXPECT_EQ(v, Speeds({800.0, 900.0, 1150.0, 1100.0}));
 }
 
-// SPEC §4: the literal law's sqrt has infinite gain at 0, so w_afc flips sign every step at ~100 rad/s.
+// The literal law's sqrt has infinite gain at 0, so w_afc flips sign every step at ~100 rad/s.
 // Kept on purpose (not filtered); this test pins the behaviour the README explains.
 TEST(PaperAfc, LiteralLawFlipsSignEveryStep) {
   const Scenario s = PaperScenario("sine", {{"duration_s", "2"},
@@ -127,8 +130,8 @@ TEST(PaperAfc, LiteralLawFlipsSignEveryStep) {
   // The second second; the final row repeats the last applied speeds (no update follows it), so it is left out.
   for (size_t k = 1001; k + 1 < sink.rows.size(); ++k) {
     ++steps;
-    if (sink.rows[k].w_afc_radps.x() * sink.rows[k - 1].w_afc_radps.x() < 0.0) ++flips;
-    min_abs = std::min(min_abs, std::abs(sink.rows[k].w_afc_radps.x()));
+    if (sink.At(k, "w_afc_roll_radps") * sink.At(k - 1, "w_afc_roll_radps") < 0.0) ++flips;
+    min_abs = std::min(min_abs, std::abs(sink.At(k, "w_afc_roll_radps")));
   }
   EXPECT_EQ(flips, steps);
   EXPECT_GT(min_abs, 50.0);  // "of order 100 rad/s"
@@ -149,7 +152,7 @@ void ExpectEstimateTracks(const std::string& waveform) {
   double worst = 0.0;
   for (size_t k = 0; k < sink.rows.size(); ++k) {
     if (sink.rows[k].t_s < 0.1) continue;  // 0.1 s = 31 filter time constants
-    worst = std::max(worst, std::abs(sink.rows[k].tau_est_B.x() - sink.rows[k].tau_dist_B.x()));
+    worst = std::max(worst, std::abs(sink.At(k, "tau_est_x_Nm") - sink.At(k, "tau_dist_x_Nm")));
   }
   EXPECT_LT(worst, 0.02 * scale) << waveform;
 }
@@ -200,18 +203,29 @@ TEST(TorqueAfc, GainOneEqualsIndiIncrement) {
 }
 
 TEST(AfcConfig, RejectsOutOfRangeValues) {
-  EXPECT_THROW(PaperScenario("sine", {{"controller.afc.gain", "1.5"}}), InputError);
-  EXPECT_THROW(PaperScenario("sine", {{"controller.afc.csens", "-0.1"}}), InputError);
-  EXPECT_THROW(PaperScenario("sine", {{"controller.afc.inertia_scale", "0"}}), InputError);
-  EXPECT_THROW(PaperScenario("sine", {{"controller.afc.form", "lowpass"}}), InputError);
-  EXPECT_THROW(PaperScenario("sine", {{"controller.afc.csense", "0.1"}}), InputError);  // unknown key
+  const Override afc{"controller.type", "pd_afc"};
+  EXPECT_THROW(PaperScenario("sine", {afc, {"controller.afc.gain", "1.5"}}), InputError);
+  EXPECT_THROW(PaperScenario("sine", {afc, {"controller.afc.csens", "-0.1"}}), InputError);
+  EXPECT_THROW(PaperScenario("sine", {afc, {"controller.afc.inertia_scale", "0"}}), InputError);
+  EXPECT_THROW(PaperScenario("sine", {afc, {"controller.afc.form", "lowpass"}}), InputError);
+  EXPECT_THROW(PaperScenario("sine", {afc, {"controller.afc.csense", "0.1"}}), InputError);  // unknown key
+}
+
+// Keys of another registered type load with a warning (a resolved pd_afc scenario loads back as pd); keys that
+// no type knows stay errors.
+TEST(AfcConfig, KeysOfAnotherTypeAreWarnedAboutUnderPd) {
+  const Scenario s = PaperScenario("sine", {{"controller.afc.csens", "0.5"}});
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("controller.afc: used by pd_afc, ignored here"), std::string::npos) << s.warnings[0];
+  EXPECT_THROW(PaperScenario("sine", {{"controller.afcc.csens", "0.5"}}), InputError);
 }
 
 TEST(AfcConfig, EmbeddedDefaultIsPdafcPaperForm018) {
   const Scenario s = LoadScenario("", {});
-  EXPECT_EQ(s.controller.type, ControllerType::kPdAfc);
-  EXPECT_EQ(s.controller.afc.form, AfcForm::kPaper);
-  EXPECT_EQ(s.controller.afc.csens, 0.18);
+  const auto c = Resolved(s)["controller"];
+  EXPECT_EQ(s.controller.type, "pd_afc");
+  EXPECT_EQ(c["afc"]["form"], "paper");
+  EXPECT_EQ(c["afc"]["csens"], 0.18);
 }
 
 }  // namespace

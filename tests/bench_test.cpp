@@ -2,6 +2,7 @@
 // SPEC §8 keys with consistent values. No assertion on speed.
 
 #include "bench/bench.h"
+#include "test_support.h"
 
 #include <gtest/gtest.h>
 
@@ -22,10 +23,8 @@ PlantInput ForcedMotion(ForceFrame frame) {
   const Airframe a;
   const double w = HoverSpeedRadps(a);
   PlantInput in;
-  in.w_radps = {w + 20.0, w - 10.0, w + 5.0, w - 30.0};
-  in.f_dist = Eigen::Vector3d(0.05, 0.0, -0.2);
-  in.dist_frame = frame;
-  in.p_dist_B = Eigen::Vector3d(0.03, 0.19, 0.0);
+  in.w_radps = test::Speeds({w + 20.0, w - 10.0, w + 5.0, w - 30.0});
+  in.loads.AddForce({Eigen::Vector3d(0.05, 0.0, -0.2), frame, Eigen::Vector3d(0.03, 0.19, 0.0)});
   return in;
 }
 
@@ -122,7 +121,7 @@ TEST(Bench, AStopRequestEndsTheMeasuringAndIsReported) {
   const std::atomic<int> stop{2};  // SIGINT already caught
   const nlohmann::ordered_json r = MeasureBench(Tiny(), &stop);
   EXPECT_EQ(r["interrupted"], true);
-  EXPECT_EQ(RunBench(Tiny(), &stop), 130);
+  EXPECT_EQ(RunBench(Tiny(), &stop), kBenchInterrupted);  // the command turns it into 130
 }
 
 }  // namespace

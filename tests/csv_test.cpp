@@ -10,6 +10,8 @@
 #include <random>
 #include <sstream>
 
+#include "sim/simulation.h"
+
 namespace xquad {
 namespace {
 
@@ -26,7 +28,7 @@ TEST(Csv, NumbersAreShortestRoundTrip) {
 }
 
 TEST(Csv, HeaderCarriesTheContractColumns) {
-  const auto& c = TimeseriesColumns();
+  const std::vector<std::string> c = LogColumns(LoadScenario("", {}));
   const char* required[] = {"t_s", "roll_rad", "pitch_rad", "yaw_rad",  "p_radps",  "q_radps",  "r_radps", "x_m",
                             "y_m", "z_m",      "w1_radps",  "w2_radps", "w3_radps", "w4_radps", "dist_N"};
   for (const char* name : required) EXPECT_NE(std::find(c.begin(), c.end(), name), c.end()) << name;
@@ -37,9 +39,11 @@ TEST(Csv, WritesOneLinePerRowWithEveryColumn) {
       (std::filesystem::temp_directory_path() / ("xquad_csv_test_" + std::to_string(::getpid()) + ".csv")).string();
   {
     CsvWriter w(path);
+    w.Begin({"t_s", "roll_rad", "saturated"});
+    const double values[] = {0.25, -0.5, 1.0};
     LogRow row;
-    row.t_s = 0.25;
-    row.attitude.roll_rad = -0.5;
+    row.values = values;
+    row.count = 3;
     w.Write(row);
     w.Write(row);
     w.Close();
@@ -51,7 +55,7 @@ TEST(Csv, WritesOneLinePerRowWithEveryColumn) {
   while (std::getline(in, line)) {
     ++lines;
     EXPECT_EQ(std::count(line.begin(), line.end(), ','), std::count(header.begin(), header.end(), ','));
-    EXPECT_EQ(line.rfind("0.25,-0.5,", 0), 0u);
+    EXPECT_EQ(line, "0.25,-0.5,1");
   }
   EXPECT_EQ(lines, 2);
   std::filesystem::remove(path);

@@ -31,7 +31,7 @@ TEST(Pd, YawErrorTakesTheShortWayRound) {
 
 TEST(Pd, LockedThrustIsTheWeight) {
   Measurement m;
-  m.z_m = -5.0;  // ignored when translation is locked
+  m.p_WB_W.z() = -5.0;  // ignored when translation is locked
   EXPECT_DOUBLE_EQ(CollectiveThrustN(PdGains{}, 1.05, 9.81, false, m, Reference{}), 1.05 * 9.81);
 }
 
@@ -39,8 +39,8 @@ TEST(Pd, AltitudeHoldDividesByTheTilt) {
   const PdGains g;
   Measurement m;
   m.attitude = {0.3, 0.2, 0.0};
-  m.z_m = -0.1;
-  m.vz_mps = 0.05;
+  m.p_WB_W.z() = -0.1;
+  m.v_WB_W.z() = 0.05;
   const double want = (1.05 * 9.81 + g.altitude.kp * 0.1 - g.altitude.kd * 0.05) / (std::cos(0.3) * std::cos(0.2));
   EXPECT_NEAR(CollectiveThrustN(g, 1.05, 9.81, true, m, Reference{}), want, 1e-13);
 }

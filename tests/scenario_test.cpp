@@ -14,6 +14,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using test::Resolved;
 
 const std::string kSource = XQUAD_SOURCE_DIR;
 
@@ -31,7 +32,7 @@ TEST(Scenario, LoadsEveryShippedScenarioFile) {
   for (const auto& e : fs::directory_iterator(kSource + "/scenarios/paper")) {
     const Scenario s = LoadScenario(e.path().string(), {});
     EXPECT_EQ(s.physics.translation, Translation::kLocked) << e.path();
-    EXPECT_EQ(s.controller.type, ControllerType::kPd) << e.path();
+    EXPECT_EQ(s.controller.type, "pd") << e.path();
     EXPECT_EQ(s.model.mass_kg, 1.05) << e.path();
     ++loaded;
   }
@@ -39,22 +40,21 @@ TEST(Scenario, LoadsEveryShippedScenarioFile) {
 }
 
 TEST(Scenario, PaperFilesHoldThePapersFourCases) {
-  const std::pair<const char*, Waveform> cases[] = {{"constant", Waveform::kConstant},
-                                                    {"sine", Waveform::kSine},
-                                                    {"sawtooth", Waveform::kSawtooth},
-                                                    {"square", Waveform::kSquare}};
+  const std::pair<const char*, const char*> cases[] = {
+      {"constant", "constant"}, {"sine", "sine"}, {"sawtooth", "sawtooth"}, {"square", "square"}};
   for (const auto& [name, wave] : cases) {
     const Scenario s = LoadScenario(kSource + "/scenarios/paper/" + name + ".yaml", {});
-    EXPECT_EQ(s.disturbance.waveform, wave);
-    EXPECT_EQ(s.disturbance.amplitude_N, 0.2);
-    EXPECT_EQ(s.disturbance.offset_m[1], 0.190);
+    const auto d = Resolved(s)["disturbance"];
+    EXPECT_EQ(d["waveform"], wave);
+    EXPECT_EQ(d["amplitude_N"], 0.2);
+    EXPECT_EQ(d["offset_m"][1], 0.190);
     EXPECT_EQ(s.duration_s, 15.0);
   }
 }
 
 TEST(Scenario, EmbeddedDefaultIsThePapersSineCase) {
   const Scenario s = LoadScenario("", {});
-  EXPECT_EQ(s.disturbance.waveform, Waveform::kSine);
+  EXPECT_EQ(Resolved(s)["disturbance"]["waveform"], "sine");
   EXPECT_EQ(s.name, "default");
   EXPECT_EQ(s.model.kt_Ns2, 3.122e-6);
 }
@@ -64,9 +64,10 @@ TEST(Scenario, SetReachesNestedKeysAndParsesYaml) {
                                        {"disturbance.offset_m", "[0.05, 0.2]"},
                                        {"physics.translation", "free"},
                                        {"initial.roll_rad", "1e-2"}});
-  EXPECT_EQ(s.controller.gains.roll.kp, 0.5);
-  EXPECT_EQ(s.controller.gains.roll.kd, 0.036);  // siblings keep their values
-  EXPECT_EQ(s.disturbance.offset_m[0], 0.05);
+  const auto j = Resolved(s);
+  EXPECT_EQ(j["controller"]["roll"]["kp"], 0.5);
+  EXPECT_EQ(j["controller"]["roll"]["kd"], 0.036);  // siblings keep their values
+  EXPECT_EQ(j["disturbance"]["offset_m"][0], 0.05);
   EXPECT_EQ(s.physics.translation, Translation::kFree);
   EXPECT_EQ(s.initial.roll_rad, 0.01);
 }

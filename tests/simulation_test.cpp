@@ -14,6 +14,7 @@ namespace {
 
 using test::PaperScenario;
 using test::RecordingSink;
+using test::Resolved;
 
 // The PD fixed point under the constant load: KP φ = -A Loye cos φ (SPEC §1), by Newton's method.
 double ConstantCaseEquilibriumRad(double kp, double a_loye) {
@@ -43,8 +44,9 @@ TEST(Simulation, ConstantDisturbanceSettlesAtThePdFixedPoint) {
   const Scenario s = PaperScenario("constant");
   RecordingSink sink;
   ASSERT_EQ(Simulate(s, &sink).status, RunStatus::kOk);
-  const double a_loye = s.disturbance.amplitude_N * s.disturbance.offset_m[1];
-  const double phi_eq = ConstantCaseEquilibriumRad(s.controller.gains.roll.kp, a_loye);
+  const auto j = Resolved(s);
+  const double a_loye = j["disturbance"]["amplitude_N"].template get<double>() * j["disturbance"]["offset_m"][1].template get<double>();
+  const double phi_eq = ConstantCaseEquilibriumRad(j["controller"]["roll"]["kp"].template get<double>(), a_loye);
   EXPECT_NEAR(phi_eq, -0.3658, 5e-5);  // SPEC §1's number, to its four digits
   // The transient decays as exp(-ζ ω_n t) = exp(-1.5 t): 2e-10 after 15 s; the equilibrium itself
   // does not depend on the integrator, so 1e-6 (the tolerance) holds with a wide margin.
@@ -74,11 +76,13 @@ TEST(Simulation, SineDisturbanceAmplitudeMatchesTheForcedResponse) {
   EXPECT_NEAR(peak, exact, 0.005 * exact);
   // Linear closed form A Loye / |KP - I ω² + j KD ω| = 0.409 rad; the cos φ lever arm lowers the
   // nonlinear peak below it, by ~2.3%.
-  const double w = 2.0 * M_PI * s.disturbance.frequency_Hz;
+  const auto j = Resolved(s);
+  const double w = 2.0 * M_PI * j["disturbance"]["frequency_Hz"].template get<double>();
   const double ixx = s.model.inertia_kgm2[0];
   const double linear =
-      s.disturbance.amplitude_N * s.disturbance.offset_m[1] /
-      std::abs(std::complex<double>(s.controller.gains.roll.kp - ixx * w * w, s.controller.gains.roll.kd * w));
+      j["disturbance"]["amplitude_N"].template get<double>() * j["disturbance"]["offset_m"][1].template get<double>() /
+      std::abs(std::complex<double>(j["controller"]["roll"]["kp"].template get<double>() - ixx * w * w,
+                                    j["controller"]["roll"]["kd"].template get<double>() * w));
   EXPECT_NEAR(linear, 0.409, 5e-4);
   EXPECT_NEAR(exact / linear, 1.0 - 0.023, 0.003);
 }
@@ -109,7 +113,7 @@ TEST(Simulation, SameScenarioGivesTheSameBitsAlsoAcrossThreads) {
   ASSERT_EQ(a.rows.size(), b.rows.size());
   for (size_t k = 0; k < a.rows.size(); ++k) {
     ASSERT_EQ(a.rows[k].attitude.roll_rad, b.rows[k].attitude.roll_rad) << k;
-    ASSERT_EQ(a.rows[k].w_radps, c.rows[k].w_radps) << k;
+    ASSERT_EQ(a.values[k], c.values[k]) << k;
   }
 }
 
@@ -137,14 +141,14 @@ TEST(Simulation, ControlRateHoldsTheCommandBetweenUpdates) {
   Simulate(PaperScenario("sine", {{"controller.rate_Hz", "100"}, {"duration_s", "0.1"}}), &sink);
   for (size_t k = 1; k < sink.rows.size(); ++k) {
     if (k % 10 != 0) {
-      EXPECT_EQ(sink.rows[k].cmd.tau_B, sink.rows[k - 1].cmd.tau_B) << k;
+      EXPECT_EQ(sink.At(k, "tau_x_cmd_Nm"), sink.At(k - 1, "tau_x_cmd_Nm")) << k;
     }
   }
-  EXPECT_NE(sink.rows[10].cmd.tau_B, sink.rows[9].cmd.tau_B);
+  EXPECT_NE(sink.At(10, "tau_x_cmd_Nm"), sink.At(9, "tau_x_cmd_Nm"));
 }
 
 TEST(Simulation, UnstableGainsDivergeWithAMessage) {
-  // Negative rate feedback: p grows until it passes SPEC §8's 1000 rad/s.
+  // Negative rate feedback: p grows until it passes the 1000 rad/s that counts as divergence.
   RecordingSink sink;
   const RunResult r = Simulate(PaperScenario("constant", {{"controller.roll.kd", "-1"}}), &sink);
   EXPECT_EQ(r.status, RunStatus::kDiverged);

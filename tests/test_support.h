@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <initializer_list>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -24,12 +25,42 @@ inline Scenario PaperScenario(const std::string& name, const std::vector<Overrid
   return LoadScenario(kSourceDir + "/scenarios/paper/" + name + ".yaml", sets);
 }
 
-/// Keeps every logged row.
+/// Keeps every logged row: the typed fields in `rows`, every column's value in `values` (row k's columns in
+/// values[k]), the column names in `columns`.
 class RecordingSink final : public LogSink {
  public:
-  void Write(const LogRow& row) override { rows.push_back(row); }
+  void Begin(const std::vector<std::string>& names) override { columns = names; }
+  void Write(const LogRow& row) override {
+    rows.push_back(row);
+    rows.back().values = nullptr;  // valid during Write only
+    values.emplace_back(row.values, row.values + row.count);
+  }
+  /// Column `name` of row k; fails the test when there is no such column.
+  double At(size_t k, const std::string& name) const {
+    const int c = ColumnIndex(columns, name);
+    EXPECT_GE(c, 0) << "no column " << name;
+    return c >= 0 ? values[k][static_cast<size_t>(c)] : 0.0;
+  }
+  std::vector<std::string> columns;
   std::vector<LogRow> rows;
+  std::vector<std::vector<double>> values;
 };
+
+/// The resolved scenario as JSON: how a test reads the decoded config of a registry section.
+inline nlohmann::ordered_json Resolved(const Scenario& s) { return ScenarioToJson(s); }
+
+/// Rotor speeds from a list, w1 first [rad/s].
+inline RotorSpeeds Speeds(std::initializer_list<double> w) {
+  RotorSpeeds s(static_cast<int>(w.size()), 0.0);
+  int i = 0;
+  for (double v : w) s[i++] = v;
+  return s;
+}
+
+/// The applied rotor speeds w1..w4 of a recorded row k.
+inline RotorSpeeds RowSpeeds(const RecordingSink& sink, size_t k) {
+  return Speeds({sink.At(k, "w1_radps"), sink.At(k, "w2_radps"), sink.At(k, "w3_radps"), sink.At(k, "w4_radps")});
+}
 
 /// An airframe with three distinct principal moments, Ixx < Iyy < Izz [kg m²].
 inline Airframe AsymmetricAirframe() {
@@ -41,7 +72,7 @@ inline Airframe AsymmetricAirframe() {
 /// Rotors stopped, no disturbance: no load at all.
 inline PlantInput NoLoads() {
   PlantInput in;
-  in.w_radps.fill(0.0);
+  in.w_radps = RotorSpeeds(4, 0.0);
   return in;
 }
 

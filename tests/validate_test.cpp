@@ -57,11 +57,13 @@ TEST(Validate, TumblingBulletConvergesToRigid) {
   // No control and no disturbance: a torque-free spin of an asymmetric body (Ixx ≠ Iyy ≠ Izz) that tumbles.
   // Bullet integrates ω × Iω by one implicit (backward Euler) Newton step in the body frame
   // (BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY), first order: bullet vs rigid halves with dt on every axis.
-  Scenario s = PaperCase("sine", {});
+  Scenario s = PaperCase("sine", {{"controller.roll", "{kp: 0, kd: 0}"},
+                                   {"controller.pitch", "{kp: 0, kd: 0}"},
+                                   {"controller.yaw", "{kp: 0, kd: 0}"},
+                                   {"controller.altitude", "{kp: 0, kd: 0}"},
+                                   {"disturbance.waveform", "none"},
+                                   {"model.inertia_kgm2", "[0.01, 0.02, 0.03]"}});
   s.duration_s = 5.0;
-  s.controller.gains = PdGains{{0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}};
-  s.disturbance.waveform = Waveform::kNone;
-  s.model.inertia_kgm2 = {0.01, 0.02, 0.03};
   s.initial.p_radps = 1.0;
   s.initial.q_radps = 0.5;
   s.initial.r_radps = 3.0;

@@ -39,11 +39,11 @@ nlohmann::ordered_json SummaryJson(const Scenario& s, const RunResult& r) {
   j["scenario"] = ScenarioToJson(s);
   // The rotors as simulated (from the layout or the list), for the renderer and anyone reading the log.
   nlohmann::ordered_json rotors = nlohmann::ordered_json::array();
-  for (const Rotor& r : Rotors(s.model)) {
-    rotors.push_back({{"position_m", {r.p_BR_B.x(), r.p_BR_B.y(), r.p_BR_B.z()}},
-                      {"spin", r.spin > 0 ? "ccw" : "cw"},
-                      {"kt_Ns2", r.kt_Ns2},
-                      {"kd_Nms2", r.kd_Nms2}});
+  for (const Rotor& rotor : Rotors(s.model)) {
+    rotors.push_back({{"position_m", {rotor.p_BR_B.x(), rotor.p_BR_B.y(), rotor.p_BR_B.z()}},
+                      {"spin", rotor.spin > 0 ? "ccw" : "cw"},
+                      {"kt_Ns2", rotor.kt_Ns2},
+                      {"kd_Nms2", rotor.kd_Nms2}});
   }
   j["rotors"] = rotors;
   return j;

@@ -23,6 +23,7 @@ struct RotorSpeeds {
   const double* begin() const { return w.data(); }
   const double* end() const { return w.data() + count; }
   int size() const { return count; }
+  bool operator==(const RotorSpeeds& o) const { return count == o.count && std::equal(begin(), end(), o.begin()); }
 };
 
 }  // namespace xquad
