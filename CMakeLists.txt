@@ -66,6 +66,7 @@ add_library(xquad_core
   src/paper/paper_figures.cpp
   src/sweep/sweep_file.cpp
   src/sweep/sweep.cpp
+  src/analysis/floquet.cpp  # Floquet multipliers of the pitch-yaw loop about a periodic roll
 )
 target_include_directories(xquad_core PUBLIC src ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(xquad_core PRIVATE XQUAD_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models"
