@@ -54,10 +54,11 @@ int main(int argc, char** argv) {
   for (bool kinematics : {true, false}) {
     PitchYawLoop m;
     m.euler_kinematics = kinematics;
-    std::printf("# %s: rate at Table 2 %.6f /s; unstable above amplitude %.5f N (Table 2 yaw gains); "
-                "stable above yaw kd %.4g N m s/rad at 0.2 N (yaw kp 1.368e-4)\n",
-                kinematics ? "rigid" : "eq. 10", Rate(m), Threshold(m, set_amplitude, 1e-3, 0.2),
-                Threshold(m, set_kd, 6.84e-5, 0.1));
+    std::printf(
+        "# %s: rate at Table 2 %.6f /s; unstable above amplitude %.5f N (Table 2 yaw gains); "
+        "stable above yaw kd %.4g N m s/rad at 0.2 N (yaw kp 1.368e-4)\n",
+        kinematics ? "rigid" : "eq. 10", Rate(m), Threshold(m, set_amplitude, 1e-3, 0.2),
+        Threshold(m, set_kd, 6.84e-5, 0.1));
   }
   PitchYawLoop m;
   m.gains.yaw.kd = 1e-3;

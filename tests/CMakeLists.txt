@@ -27,6 +27,7 @@ set(XQUAD_TESTS
   summary_test
   bench_test
   render_test
+  floquet_test
 )
 foreach(t ${XQUAD_TESTS})
   add_executable(${t} ${t}.cpp)

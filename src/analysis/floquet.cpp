@@ -43,12 +43,11 @@ namespace {
 // Roll on the orbit: (φ, p) [rad, rad/s].
 using RollState = Eigen::Vector2d;
 
-double ForceN(const PitchYawLoop& m, double t_s) {
-  return m.amplitude_N * std::sin(2.0 * M_PI * m.frequency_Hz * t_s);
-}
+double ForceN(const PitchYawLoop& m, double t_s) { return m.amplitude_N * std::sin(2.0 * M_PI * m.frequency_Hz * t_s); }
 
 RollState RollRate(const PitchYawLoop& m, double t_s, const RollState& x) {
-  const double tau_x = -m.gains.roll.kp * x[0] - m.gains.roll.kd * x[1] - m.offset_y_m * ForceN(m, t_s) * std::cos(x[0]);
+  const double tau_x =
+      -m.gains.roll.kp * x[0] - m.gains.roll.kd * x[1] - m.offset_y_m * ForceN(m, t_s) * std::cos(x[0]);
   return {x[1], tau_x / m.Ixx_kgm2};
 }
 
@@ -103,7 +102,7 @@ FloquetResult PitchYawFloquet(const PitchYawLoop& m, int steps_per_period, int s
   // The orbit: roll from rest, whole periods, so the variational pass starts at phase 0 of D(t).
   RollState roll(0.0, 0.0);
   for (long long k = 0; k < static_cast<long long>(settle_periods) * steps_per_period; ++k) {
-    const double t = k * h;
+    const double t = static_cast<double>(k) * h;
     const RollState k1 = RollRate(m, t, roll);
     const RollState k2 = RollRate(m, t + h / 2, roll + h / 2 * k1);
     const RollState k3 = RollRate(m, t + h / 2, roll + h / 2 * k2);

@@ -28,9 +28,9 @@ PitchYawLoop PitchYawLoopOf(const Scenario& s);
 
 /// The Floquet multipliers of the linearised pitch-yaw loop over one period of the roll orbit.
 struct FloquetResult {
-  double period_s = 0.0;                                  ///< T = 1/f [s]
-  double roll_peak_rad = 0.0;                             ///< max |roll| on the orbit [rad]
-  Eigen::Matrix4d monodromy = Eigen::Matrix4d::Zero();    ///< Φ(T) of x = (pitch, yaw, q, r), x(T) = Φ(T) x(0)
+  double period_s = 0.0;                                    ///< T = 1/f [s]
+  double roll_peak_rad = 0.0;                               ///< max |roll| on the orbit [rad]
+  Eigen::Matrix4d monodromy = Eigen::Matrix4d::Zero();      ///< Φ(T) of x = (pitch, yaw, q, r), x(T) = Φ(T) x(0)
   Eigen::Vector4cd multipliers = Eigen::Vector4cd::Zero();  ///< eigenvalues of Φ(T), largest modulus first
   double growth_rate_per_s = 0.0;  ///< ln|μ_max| / T: the exponential rate of the fastest mode [1/s]
 };
