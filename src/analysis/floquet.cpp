@@ -32,10 +32,17 @@
 //   q' = (-kpθ θ - kdθ q + (Izz - Ixx) p0 r) / Iyy          (PD + gyroscopic coupling)
 //   r' = (-kpψ ψ - kdψ r - ℓ D(t) θ + (Ixx - Iyy) p0 q) / Izz   (PD + the force's yaw torque + gyroscopic)
 // The eq. 10 plant takes Euler rates for body rates: q ≡ θ', r ≡ ψ', so its kinematic rows read θ' = q, ψ' = r;
-// its dynamic rows are the same (its coupling terms are these with Euler rates). With roll at 0.4 rad the
-// body axes y, z are turned 0.4 rad from the pitch and yaw axes: the stiff pitch loop (kpθ/kpψ = 709) then acts
-// on yaw through sφ0 and cφ0, at twice... the roll frequency's harmonics, which is where a parametric
-// resonance can come from; eq. 10 has no such path.
+// its dynamic rows are the same (its coupling terms are these with Euler rates).
+//
+// Why it grows (first-harmonic averaging, a check on the multipliers). Yaw is 709 times softer than pitch
+// (kpθ/kpψ), so over one roll period r is nearly constant. Through (Izz - Ixx) p0 r (and, on the rigid body,
+// through -sin φ0 r in θ') a yaw rate drives the pitch loop at the roll frequency Ω; pitch answers through
+// G(jΩ) = 1/(kpθ - Iyy Ω² + j kdθ Ω) (phase -77° at 0.4 Hz), and the force's yaw torque -ℓ D(t) θ, with D in
+// step with the roll it drives (roll ≈ -ℓ A |G| sin(Ωt + ∠G)), gets a mean proportional to r. For the gyroscopic
+// path alone it is -½ ℓ A (Izz - Ixx) Φ Ω |G| sin(2∠G) r = +3.4e-3 N m s · r at A = 0.2 N (roll amplitude
+// Φ = 0.41 rad): a negative yaw damping 49 times Table 2's yaw kd. Yaw then swings slowly and grows at
+// (3.4e-3 - 6.84e-5)/(2 Izz) = 0.034 1/s (eq. 10's multipliers: 0.0330 1/s); the kinematic path adds to it
+// (rigid body: 0.0459 1/s). Both paths scale as A² (roll ∝ A, torque ∝ A · roll).
 
 namespace xquad {
 namespace {

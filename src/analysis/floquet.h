@@ -37,7 +37,8 @@ struct FloquetResult {
 
 /// Integrates the roll orbit (roll equations with pitch = yaw = 0, from rest, `settle_periods` periods to let
 /// the transient die), then the variational equations dΦ/dt = A(t)·Φ, Φ(0) = I, over one more period along it;
-/// classic RK4 at T/`steps_per_period` for both (Floquet's theorem: the loop is stable iff every |μ| < 1).
+/// classic RK4 at T/`steps_per_period` for both. Floquet's theorem (e.g. Nayfeh & Mook, Nonlinear Oscillations,
+/// 1979, ch. 5): the periodic orbit is stable iff every multiplier (eigenvalue of Φ(T)) has |μ| < 1.
 FloquetResult PitchYawFloquet(const PitchYawLoop& m, int steps_per_period = 20000, int settle_periods = 20);
 
 }  // namespace xquad
