@@ -95,9 +95,12 @@ xquad_layer(studies FOLDERS src/validate src/paper src/sweep
             PUBLIC xquad_io)
 target_compile_definitions(xquad_studies PRIVATE XQUAD_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 
+# analysis: the Floquet stability analysis of the PD loop about the periodic roll of the sine case.
+xquad_layer(analysis FOLDERS src/analysis SOURCES src/analysis/floquet.cpp PUBLIC xquad_scenario)
+
 # Everything below the command line, for the tests and the benchmarks.
 add_library(xquad_core INTERFACE)
-target_link_libraries(xquad_core INTERFACE xquad_studies)
+target_link_libraries(xquad_core INTERFACE xquad_studies xquad_analysis)
 
 # The commands (argument structs in, exit codes out), then the thin executable that parses the command line.
 xquad_layer(cli FOLDERS src/cli
