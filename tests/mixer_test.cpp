@@ -8,9 +8,12 @@
 namespace xquad {
 namespace {
 
-TEST(Mixer, AllocationHasTheRowsOfEq9InSpecSigns) {
+TEST(Mixer, AllocationHasTheRowsOfEq9InFluSigns) {
   const Airframe a;
-  const Eigen::Matrix4d m = AllocationMatrix(a);
+  const AllocationMatrix allocation = Allocation(a);
+  ASSERT_EQ(allocation.rows(), 4);
+  ASSERT_EQ(allocation.cols(), 4);  // x4: one column per rotor
+  const Eigen::Matrix4d m = allocation;
   const double arm = a.kt_Ns2 * a.arm_m * std::sin(M_PI / 4);  // effective arm L sin 45°
   const Eigen::Matrix4d expected =
       (Eigen::Matrix4d() << a.kt_Ns2, a.kt_Ns2, a.kt_Ns2, a.kt_Ns2,  //
@@ -47,6 +50,7 @@ TEST(Mixer, RoundTripsAllocation) {
 TEST(Mixer, HoverThrustGivesHoverSpeedOnEveryRotor) {
   const Airframe a;
   const MixResult mix = Mixer(a).Mix({a.mass_kg * a.gravity_mps2, Eigen::Vector3d::Zero()});
+  ASSERT_EQ(mix.w_radps.size(), 4);
   for (double w : mix.w_radps) EXPECT_NEAR(w, HoverSpeedRadps(a), 1e-9);  // 1e-9: ulps at 908 rad/s
 }
 
@@ -65,6 +69,7 @@ TEST(Mixer, ClampsAtMaximumSpeed) {
   a.w_max_radps = 1000.0;
   const MixResult mix = Mixer(a).Mix({4.0 * a.kt_Ns2 * 1100.0 * 1100.0, Eigen::Vector3d::Zero()});
   EXPECT_TRUE(mix.saturated);
+  ASSERT_EQ(mix.w_radps.size(), 4);
   for (double w : mix.w_radps) EXPECT_DOUBLE_EQ(w, 1000.0);
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 
 #include "model/attitude.h"
 #include "plant/rigid_plant.h"
@@ -29,9 +30,9 @@ TEST(PaperPlant, PureRollMatchesRigid) {
   rigid.Reset(s);
   paper.Reset(s);
   PlantInput in;
-  in.w_radps.fill(HoverSpeedRadps(a));
-  in.f_dist = Eigen::Vector3d(0.0, 0.0, -0.2);  // the paper's disturbance: at +y, rolls only
-  in.p_dist_B = Eigen::Vector3d(0.0, 0.19, 0.0);
+  in.w_radps = RotorSpeeds(4, HoverSpeedRadps(a));
+  // The paper's disturbance: 0.2 N world-down at +y, rolls only.
+  in.loads.AddForce({Eigen::Vector3d(0.0, 0.0, -0.2), ForceFrame::kWorld, Eigen::Vector3d(0.0, 0.19, 0.0)});
   for (int k = 0; k < 2000; ++k) {
     rigid.Step(in, kDt);
     paper.Step(in, kDt);
@@ -70,16 +71,24 @@ TEST(PaperPlant, ReportsEulerRatesAsBodyRates) {
   EXPECT_EQ(plant.state().w_WB_B, s.w_WB_B);  // the Euler rates are published as they are
 }
 
+// A double as YAML text that reads back to the same double.
+std::string Yaml(double v) {
+  std::ostringstream os;
+  os.precision(17);
+  os << v;
+  return os.str();
+}
+
 // The paper's sine case with all three axes moving, every amplitude scaled by `scale`: initial roll, pitch
 // and yaw rate, and the disturbance, whose offset has both components non-zero.
 Scenario ThreeAxis(double scale) {
-  Scenario s = LoadScenario(XQUAD_SOURCE_DIR "/scenarios/paper/sine.yaml", {});
+  // The disturbance is decoded into its registry entry, so its keys are set before loading.
+  Scenario s = LoadScenario(XQUAD_SOURCE_DIR "/scenarios/paper/sine.yaml",
+                            {{"disturbance.amplitude_N", Yaml(0.2 * scale)}, {"disturbance.offset_m", "[0.1, 0.19]"}});
   s.duration_s = 5.0;
   s.initial.roll_rad = 0.2 * scale;
   s.initial.pitch_rad = -0.15 * scale;
   s.initial.r_radps = 0.3 * scale;
-  s.disturbance.amplitude_N = 0.2 * scale;
-  s.disturbance.offset_m = {0.1, 0.19};
   return s;
 }
 
@@ -94,6 +103,37 @@ TEST(PaperPlant, ErrorIsSecondOrderInAngle) {
   // The next term is third order, so the ratio is 4 (1 + O(amplitude)); at these amplitudes (≤ 0.05 rad)
   // that excess is a few % (the ratio runs 5.1, 4.3, 4.1 as the scale halves from 1): ±10 %.
   EXPECT_NEAR(e_full / e_half, 4.0, 0.4);
+}
+
+TEST(PaperPlant, SetMassPropertiesScalesTheResponse) {
+  // One step from rest under a constant body torque about one axis: the coupling terms of eq. 10 are products
+  // of the other two rates, which stay exactly zero, so the rate's derivative τ / I is constant over the step;
+  // RK4 is exact for a constant derivative, rate(h) = h τ / I, to rounding. With the inertia doubled, half of it.
+  const Airframe a = AsymmetricAirframe();
+  const Eigen::Vector3d I(a.inertia_kgm2[0], a.inertia_kgm2[1], a.inertia_kgm2[2]);
+  const double tau = 0.02;  // [N m]
+  for (int axis = 0; axis < 3; ++axis) {
+    SCOPED_TRACE(axis);
+    PlantInput in = NoLoads();
+    in.loads.AddTorque({tau * Eigen::Vector3d::Unit(axis), ForceFrame::kBody});
+    auto angular_acceleration = [&](const Eigen::Vector3d& inertia) {
+      PaperPlant plant(a, Translation::kLocked);
+      plant.Reset(RigidState{});
+      plant.SetMassProperties({a.mass_kg, inertia});
+      plant.Step(in, kDt);
+      return Eigen::Vector3d(plant.state().w_WB_B / kDt);  // the Euler rates, published as body rates
+    };
+    const Eigen::Vector3d alpha = angular_acceleration(I);
+    const Eigen::Vector3d alpha_doubled = angular_acceleration(2.0 * I);
+    const double want = tau / I[axis];  // 2, 1, 0.667 rad/s²
+    // A handful of operations on O(1) numbers: 1e-12 relative is far above rounding.
+    EXPECT_NEAR(alpha[axis], want, 1e-12 * want);
+    EXPECT_NEAR(alpha_doubled[axis], 0.5 * want, 1e-12 * 0.5 * want);
+    EXPECT_NEAR(alpha_doubled[axis], 0.5 * alpha[axis], 1e-12 * 0.5 * want);
+    // The other axes stay exactly at rest.
+    EXPECT_EQ(alpha_doubled[(axis + 1) % 3], 0.0);
+    EXPECT_EQ(alpha_doubled[(axis + 2) % 3], 0.0);
+  }
 }
 
 }  // namespace

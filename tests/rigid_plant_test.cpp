@@ -43,7 +43,7 @@ TEST(RigidPlant, TorqueFreeTumblingConservesAngularMomentum) {
   plant.Reset(Tumbling());
   const Eigen::Vector3d L0 = AngularMomentum_W(a, plant.state());
   Advance(&plant, NoLoads(), 10.0);
-  // RK4's local error ~ (|w| dt)^5 ≈ 3e-13 per step, 1e4 steps; the bound 1e-9 relative.
+  // RK4's local error ~ (|w| dt)^5 ≈ 3e-13 per step, 1e4 steps; bound 1e-9 relative.
   EXPECT_LT((AngularMomentum_W(a, plant.state()) - L0).norm() / L0.norm(), 1e-9);
 }
 
@@ -111,7 +111,7 @@ TEST(RigidPlant, ConstantThrustMatchesClosedForm) {
   s.v_WB_W = Eigen::Vector3d(0.2, 0.0, -0.5);
   plant.Reset(s);
   PlantInput in;
-  in.w_radps.fill(1000.0);
+  in.w_radps = RotorSpeeds(4, 1000.0);
   const double t = 2.0;
   Advance(&plant, in, t);
   const Eigen::Vector3d acc = s.q_WB * Eigen::Vector3d(0.0, 0.0, 4.0 * a.kt_Ns2 * 1000.0 * 1000.0 / a.mass_kg) +
@@ -128,14 +128,15 @@ TEST(RigidPlant, OffsetForceTorqueIsRxF) {
   RigidPlant plant(a, Translation::kLocked);
   plant.Reset(RigidState{});
   PlantInput in = NoLoads();
-  in.f_dist = Eigen::Vector3d(0.0, 0.0, -0.2);
-  in.p_dist_B = Eigen::Vector3d(0.05, 0.19, 0.0);
+  const Eigen::Vector3d f_W(0.0, 0.0, -0.2);
+  const Eigen::Vector3d p_B(0.05, 0.19, 0.0);
+  in.loads.AddForce({f_W, ForceFrame::kWorld, p_B});
   const double h = 1e-5;
   plant.Step(in, h);
-  const Eigen::Vector3d expected = InertiaMatrix(a).inverse() * in.p_dist_B.cross(in.f_dist) * h;
+  const Eigen::Vector3d expected = InertiaMatrix(a).inverse() * p_B.cross(f_W) * h;
   // The attitude turns by h² α / 2 ≈ 2e-10 rad within the step, so the torque changes by that relative amount.
   EXPECT_LT((plant.state().w_WB_B - expected).norm(), 1e-8 * expected.norm());
-  EXPECT_LT(expected.x(), 0.0);  // the force at +y pushes the left side down: negative roll rate (SPEC §1)
+  EXPECT_LT(expected.x(), 0.0);  // the force at +y pushes the left side down: negative roll rate (FLU axes)
 }
 
 TEST(RigidPlant, LockedTranslationKeepsPosition) {
@@ -147,6 +148,37 @@ TEST(RigidPlant, LockedTranslationKeepsPosition) {
   Advance(&plant, NoLoads(), 1.0);            // free fall, were it not locked
   EXPECT_EQ(plant.state().p_WB_W, s.p_WB_W);  // untouched, bit for bit
   EXPECT_EQ(plant.state().v_WB_W, Eigen::Vector3d::Zero().eval());
+}
+
+TEST(RigidPlant, SetMassPropertiesScalesTheResponse) {
+  // One step from rest under a constant body torque about one principal axis: the rate stays on that axis, so
+  // w_B × I w_B is exactly zero and ẇ = τ / I is constant over the step; RK4 is exact for a constant
+  // derivative, w(h) = h τ / I, to rounding. With the inertia doubled, half of that.
+  const Airframe a = AsymmetricAirframe();
+  const Eigen::Vector3d I(a.inertia_kgm2[0], a.inertia_kgm2[1], a.inertia_kgm2[2]);
+  const double tau = 0.02;  // [N m]
+  for (int axis = 0; axis < 3; ++axis) {
+    SCOPED_TRACE(axis);
+    PlantInput in = NoLoads();
+    in.loads.AddTorque({tau * Eigen::Vector3d::Unit(axis), ForceFrame::kBody});
+    auto angular_acceleration = [&](const Eigen::Vector3d& inertia) {
+      RigidPlant plant(a, Translation::kLocked);
+      plant.Reset(RigidState{});
+      plant.SetMassProperties({a.mass_kg, inertia});
+      plant.Step(in, kDt);
+      return Eigen::Vector3d(plant.state().w_WB_B / kDt);
+    };
+    const Eigen::Vector3d alpha = angular_acceleration(I);
+    const Eigen::Vector3d alpha_doubled = angular_acceleration(2.0 * I);
+    const double want = tau / I[axis];  // 2, 1, 0.667 rad/s²
+    // A handful of operations on O(1) numbers: 1e-12 relative is far above rounding.
+    EXPECT_NEAR(alpha[axis], want, 1e-12 * want);
+    EXPECT_NEAR(alpha_doubled[axis], 0.5 * want, 1e-12 * 0.5 * want);
+    EXPECT_NEAR(alpha_doubled[axis], 0.5 * alpha[axis], 1e-12 * 0.5 * want);
+    // The other axes stay exactly at rest.
+    EXPECT_EQ(alpha_doubled[(axis + 1) % 3], 0.0);
+    EXPECT_EQ(alpha_doubled[(axis + 2) % 3], 0.0);
+  }
 }
 
 }  // namespace

@@ -23,9 +23,9 @@ void ExpectNear(const Eigen::Vector3d& got, const Eigen::Vector3d& want, double 
 TEST(RotorWrench, HoverSpeedsGiveWeightAlongBodyZAndNoTorque) {
   const Airframe a;  // Table 1: m g = 1.05 · 9.81 = 10.3005 N
   PlantInput in = test::NoLoads();
-  in.w_radps.fill(std::sqrt(a.mass_kg * a.gravity_mps2 / (4.0 * a.kt_Ns2)));
+  in.w_radps = RotorSpeeds(4, std::sqrt(a.mass_kg * a.gravity_mps2 / (4.0 * a.kt_Ns2)));
   const Eigen::Matrix3d R_WB = Rx(0.3) * Ry(-0.2);
-  const BodyLoads l = TotalLoads(a, in, R_WB);
+  const BodyLoads l = TotalLoads(Rotors(a), in, R_WB);
   ExpectNear(l.f_W, R_WB * Eigen::Vector3d(0.0, 0.0, 10.3005), kTol);
   // r × F cancels over the symmetric arms and the drags of CCW and CW pairs cancel.
   ExpectNear(l.tau_B, Eigen::Vector3d::Zero(), kTol);
@@ -36,13 +36,15 @@ TEST(RotorWrench, OneRotorGivesRCrossFPlusItsDrag) {
   // w = 1000 rad/s: F = kt w² = 3.122 N; |r_x| = |r_y| = L sin 45° = 0.190918830920368 m;
   // L sin45° F = 0.596048590133388 N m; drag kd w² = 0.01759 N m.
   const double t = 0.596048590133388, d = 0.01759;
-  // Rotor i (SPEC §1): 1 front-left CCW, 2 back-left CW, 3 back-right CCW, 4 front-right CW.
+  // Rotor i, body axes FLU: 1 front-left CCW, 2 back-left CW, 3 back-right CCW, 4 front-right CW.
   // r × (0,0,F) = (r_y F, -r_x F, 0); drag about z is -s_i kd w².
   const Eigen::Vector3d want[4] = {{t, -t, -d}, {t, t, d}, {-t, t, -d}, {-t, -t, d}};
-  for (int i = 0; i < kRotorCount; ++i) {
+  const RotorSet rotors = Rotors(a);
+  ASSERT_EQ(rotors.count, 4);
+  for (int i = 0; i < rotors.count; ++i) {
     PlantInput in = test::NoLoads();
     in.w_radps[i] = 1000.0;
-    const BodyLoads l = TotalLoads(a, in, Eigen::Matrix3d::Identity());
+    const BodyLoads l = TotalLoads(rotors, in, Eigen::Matrix3d::Identity());
     SCOPED_TRACE(i + 1);
     ExpectNear(l.f_W, Eigen::Vector3d(0.0, 0.0, 3.122), kTol);
     ExpectNear(l.tau_B, want[i], kTol);
@@ -51,34 +53,34 @@ TEST(RotorWrench, OneRotorGivesRCrossFPlusItsDrag) {
 
 TEST(RotorWrench, WorldDisturbanceTorqueIsPCrossRtF) {
   const Airframe a;
+  const RotorSet rotors = Rotors(a);
   PlantInput in = test::NoLoads();
-  in.f_dist = {0.0, 0.0, -0.2};  // 0.2 N world-down
-  in.dist_frame = ForceFrame::kWorld;
-  in.p_dist_B = {0.0, 0.190, 0.0};
+  // 0.2 N world-down at (0, 0.19, 0).
+  in.loads.AddForce({Eigen::Vector3d(0.0, 0.0, -0.2), ForceFrame::kWorld, Eigen::Vector3d(0.0, 0.190, 0.0)});
 
   // Level: p × F = (0, 0.19, 0) × (0, 0, -0.2) = (-0.038, 0, 0).
-  ExpectNear(TotalLoads(a, in, Eigen::Matrix3d::Identity()).tau_B, {-0.038, 0.0, 0.0}, kTol);
+  ExpectNear(TotalLoads(rotors, in, Eigen::Matrix3d::Identity()).tau_B, {-0.038, 0.0, 0.0}, kTol);
 
   // Roll 90°: body +y points world-up, so world-down is body -y, parallel to p: no torque.
-  const BodyLoads roll = TotalLoads(a, in, Rx(M_PI / 2));
+  const BodyLoads roll = TotalLoads(rotors, in, Rx(M_PI / 2));
   ExpectNear(roll.tau_B, Eigen::Vector3d::Zero(), kTol);
   ExpectNear(roll.f_W, {0.0, 0.0, -0.2}, kTol);
 
   // Pitch 90°: body +x points world-down, so F_B = (0.2, 0, 0) and p × F_B = (0, 0, -0.19 · 0.2).
-  ExpectNear(TotalLoads(a, in, Ry(M_PI / 2)).tau_B, {0.0, 0.0, -0.038}, kTol);
+  ExpectNear(TotalLoads(rotors, in, Ry(M_PI / 2)).tau_B, {0.0, 0.0, -0.038}, kTol);
 }
 
 TEST(RotorWrench, BodyDisturbanceIgnoresAttitude) {
   const Airframe a;
+  const RotorSet rotors = Rotors(a);
   PlantInput in = test::NoLoads();
-  in.f_dist = {0.0, 0.0, -0.2};  // 0.2 N along body -z
-  in.dist_frame = ForceFrame::kBody;
-  in.p_dist_B = {0.0, 0.190, 0.0};
+  // 0.2 N along body -z at (0, 0.19, 0).
+  in.loads.AddForce({Eigen::Vector3d(0.0, 0.0, -0.2), ForceFrame::kBody, Eigen::Vector3d(0.0, 0.190, 0.0)});
   for (const Eigen::Matrix3d& R_WB : {Eigen::Matrix3d(Eigen::Matrix3d::Identity()), Rx(M_PI / 2), Ry(0.7)}) {
-    ExpectNear(TotalLoads(a, in, R_WB).tau_B, {-0.038, 0.0, 0.0}, kTol);
+    ExpectNear(TotalLoads(rotors, in, R_WB).tau_B, {-0.038, 0.0, 0.0}, kTol);
   }
   // Its world force does turn with the body: at roll 90°, body -z is world +y.
-  ExpectNear(TotalLoads(a, in, Rx(M_PI / 2)).f_W, {0.0, 0.2, 0.0}, kTol);
+  ExpectNear(TotalLoads(rotors, in, Rx(M_PI / 2)).f_W, {0.0, 0.2, 0.0}, kTol);
 }
 
 }  // namespace
