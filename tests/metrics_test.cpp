@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
+#include <random>
 
 namespace xquad {
 namespace {
@@ -63,6 +66,63 @@ TEST(Metrics, ShortRunsUseTheLastTenPercentForSteadyState) {
   std::vector<double> e(501, 0.0);
   for (size_t k = 451; k < e.size(); ++k) e[k] = 1.0;
   EXPECT_NEAR(*ComputeAxisMetrics(e, kDt, 0.01).steady_state_error_rad, 50.0 / 51.0, 1e-15);
+}
+
+}  // namespace
+}  // namespace xquad
+
+namespace xquad {
+namespace {
+
+// The metrics as the definitions read, from the whole series at once (the reference the streaming must equal).
+AxisMetrics WholeSeriesMetrics(const std::vector<double>& e, double dt_s, double band_rad) {
+  AxisMetrics m;
+  double sum_sq = 0.0;
+  for (double v : e) {
+    m.max_abs_error_rad = std::max(m.max_abs_error_rad, std::abs(v));
+    sum_sq += v * v;
+  }
+  m.rms_error_rad = std::sqrt(sum_sq / static_cast<double>(e.size()));
+  auto settling = [&](double centre, double band) -> std::optional<double> {
+    for (size_t k = e.size(); k-- > 0;) {
+      if (std::abs(e[k] - centre) > band) {
+        if (k + 1 == e.size()) return std::nullopt;
+        return static_cast<double>(k + 1) * dt_s;
+      }
+    }
+    return 0.0;
+  };
+  m.settling_time_s = settling(0.0, band_rad);
+  const size_t last = e.size() - 1;
+  const size_t tail = static_cast<double>(last) * dt_s >= 1.0 ? static_cast<size_t>(std::llround(1.0 / dt_s))
+                                                              : static_cast<size_t>(std::llround(0.1 * last));
+  double sum = 0.0;
+  for (size_t k = last - std::min(tail, last); k <= last; ++k) sum += e[k];
+  m.steady_state_error_rad = sum / static_cast<double>(std::min(tail, last) + 1);
+  m.settling_to_final_s = settling(*m.steady_state_error_rad, 0.02 * m.max_abs_error_rad);
+  return m;
+}
+
+void ExpectSame(const AxisMetrics& a, const AxisMetrics& b) {
+  EXPECT_EQ(a.max_abs_error_rad, b.max_abs_error_rad);
+  EXPECT_EQ(a.rms_error_rad, b.rms_error_rad);
+  EXPECT_EQ(a.settling_time_s, b.settling_time_s);
+  EXPECT_EQ(a.settling_to_final_s, b.settling_to_final_s);
+  EXPECT_EQ(a.steady_state_error_rad, b.steady_state_error_rad);
+}
+
+// Streaming with a spill file every 7 samples gives the whole-series numbers exactly, for runs shorter and
+// longer than a second (the tail rule changes there), decaying and noisy.
+TEST(AxisMetricsAccumulator, SpillingToDiskGivesTheWholeSeriesNumbersExactly) {
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> noise(0.0, 1e-3);
+  for (const size_t n : {1u, 2u, 50u, 999u, 1001u, 5000u}) {
+    std::vector<double> e(n);
+    for (size_t k = 0; k < n; ++k) e[k] = 0.3 * std::exp(-0.004 * static_cast<double>(k)) + noise(rng);
+    AxisMetricsAccumulator acc(0.001, 0.01, 7);
+    for (double v : e) acc.Add(v);
+    ExpectSame(acc.Finish(), WholeSeriesMetrics(e, 0.001, 0.01));
+  }
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // allocate exactly as often as a run of N steps, so nothing allocates per step — set-up may.
 
 #include <LinearMath/btAlignedAllocator.h>
+#include <malloc.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -16,15 +17,33 @@
 
 namespace {
 std::atomic<long long> g_allocations{0};
+std::atomic<long long> g_live_bytes{0}, g_peak_bytes{0};  // through operator new, by malloc_usable_size
+
+void Freed(void* p) {
+  if (p != nullptr) g_live_bytes.fetch_sub(static_cast<long long>(malloc_usable_size(p)));
+}
 }  // namespace
 
 void* operator new(std::size_t n) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  if (void* p = std::malloc(n == 0 ? 1 : n)) {
+    const long long live = g_live_bytes.fetch_add(static_cast<long long>(malloc_usable_size(p))) +
+                           static_cast<long long>(malloc_usable_size(p));
+    long long peak = g_peak_bytes.load();
+    while (live > peak && !g_peak_bytes.compare_exchange_weak(peak, live)) {
+    }
+    return p;
+  }
   throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p) noexcept {
+  Freed(p);
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  Freed(p);
+  std::free(p);
+}
 
 namespace {
 void* CountingMalloc(size_t n) {
@@ -70,6 +89,25 @@ TEST(StepLoop, AllocatesNothingPerStep) {
 TEST(StepLoop, LoggingAllocatesNothingPerStep) {
   btAlignedAllocSetCustom(CountingMalloc, std::free);
   EXPECT_EQ(AllocationsOfARun("sine", 1.0, true), AllocationsOfARun("sine", 2.0, true));
+}
+
+// Memory does not grow with the run's length: the metrics keep a bounded block of samples in memory and spill
+// the rest to a temporary file, so a run of 100 s and one of 300 s (both past the in-memory block of 65536
+// samples) reach the same peak of live heap bytes.
+TEST(StepLoop, MemoryIsBoundedWhateverTheDuration) {
+  auto peak_of = [](double duration_s) {
+    const Scenario s = LoadScenario(std::string(XQUAD_SOURCE_DIR) + "/scenarios/paper/sine.yaml",
+                                    {{"duration_s", std::to_string(duration_s)}, {"physics.plant", "rigid"}});
+    const long long base = g_live_bytes.load();
+    g_peak_bytes.store(base);
+    const RunResult r = Simulate(s, nullptr);
+    EXPECT_EQ(r.status, RunStatus::kOk);
+    return g_peak_bytes.load() - base;
+  };
+  const long long short_run = peak_of(100.0);
+  const long long long_run = peak_of(300.0);
+  EXPECT_EQ(short_run, long_run);
+  EXPECT_LT(long_run, 8 << 20);  // 3 axes × (64 Ki samples + a 1 s ring) × 8 B ≈ 1.6 MB, with room
 }
 
 }  // namespace
