@@ -10,10 +10,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "config/input_error.h"
 #include "io/output_dir.h"
 #include "render/ffmpeg_pipe.h"
 #include "render/png.h"
-#include "config/input_error.h"
 
 namespace xquad {
 
@@ -52,39 +52,105 @@ bool ParseDouble(std::string_view s, double* v) {
   return r.ec == std::errc() && r.ptr == s.data() + s.size();
 }
 
-void LoadSummary(const std::string& path, RenderScene* scene, double* hover_radps) {
-  nlohmann::json j;
+using Json = nlohmann::json;
+
+// A number at `key` of `obj`, or a located error naming the file and the key path.
+double NumberAt(const Json& obj, const char* key, const std::string& path, const std::string& key_path) {
+  if (!obj.contains(key)) throw InputError(fmt::format("error: {}: {}: missing", path, key_path));
+  if (!obj[key].is_number()) throw InputError(fmt::format("error: {}: {}: not a number", path, key_path));
+  return obj[key].get<double>();
+}
+
+// A list of `n` numbers at `obj[key]`.
+std::vector<double> NumbersAt(const Json& obj, const char* key, size_t n, const std::string& path,
+                              const std::string& key_path) {
+  if (!obj.contains(key)) throw InputError(fmt::format("error: {}: {}: missing", path, key_path));
+  const Json& v = obj[key];
+  bool ok = v.is_array() && v.size() == n;
+  for (size_t i = 0; ok && i < n; ++i) ok = v[i].is_number() && std::isfinite(v[i].get<double>());
+  if (!ok) throw InputError(fmt::format("error: {}: {}: want a list of {} numbers", path, key_path, n));
+  return v.get<std::vector<double>>();
+}
+
+// The rotors as simulated (`rotors`); older summaries have none: the x4 layout from scenario.model.arm_m.
+std::vector<RenderRotor> RotorsOf(const Json& j, const std::string& path) {
+  if (!j.contains("rotors")) {
+    const Json& model = j["scenario"]["model"];
+    const double arm_m = NumberAt(model, "arm_m", path, "scenario.model.arm_m");
+    if (!(arm_m > 0.0) || !std::isfinite(arm_m)) {
+      throw InputError(fmt::format("error: {}: scenario.model.arm_m: must be a positive number", path));
+    }
+    return X4RenderRotors(arm_m);
+  }
+  const Json& list = j["rotors"];
+  if (!list.is_array() || list.empty()) throw InputError(fmt::format("error: {}: rotors: want a non-empty list", path));
+  std::vector<RenderRotor> rotors;
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string at = fmt::format("rotors.{}", i);
+    if (!list[i].is_object()) throw InputError(fmt::format("error: {}: {}: want a map", path, at));
+    const std::vector<double> p = NumbersAt(list[i], "position_m", 3, path, at + ".position_m");
+    const Json& spin = list[i].contains("spin") ? list[i]["spin"] : Json();
+    if (spin != "ccw" && spin != "cw") throw InputError(fmt::format("error: {}: {}.spin: want ccw or cw", path, at));
+    rotors.push_back({Eigen::Vector3d(p[0], p[1], p[2]), spin == "ccw"});
+  }
+  return rotors;
+}
+
+// The first point force: the `disturbance:` map (the shorthand), or the first `disturbances:` entry of type
+// point_force. None: no arrow.
+void PointForceOf(const Json& scenario, const std::string& path, RenderScene* scene) {
+  const Json* force = nullptr;
+  std::string at;
+  if (scenario.contains("disturbance")) {
+    force = &scenario["disturbance"];
+    at = "scenario.disturbance";
+  } else if (scenario.contains("disturbances") && scenario["disturbances"].is_array()) {
+    const Json& list = scenario["disturbances"];
+    for (size_t i = 0; i < list.size() && force == nullptr; ++i) {
+      if (list[i].is_object() && list[i].value("type", "") == "point_force") {
+        force = &list[i];
+        at = fmt::format("scenario.disturbances.{}", i);
+      }
+    }
+  }
+  scene->has_point_force = force != nullptr;
+  if (force == nullptr) return;
+  if (!force->is_object()) throw InputError(fmt::format("error: {}: {}: want a map", path, at));
+  const std::vector<double> offset = NumbersAt(*force, "offset_m", 2, path, at + ".offset_m");
+  scene->offset_m = {offset[0], offset[1]};
+  scene->force_in_body_frame = force->contains("frame") && (*force)["frame"] == "body";
+}
+
+// metrics.hover_speed_radps; older summaries: sqrt(m g / (4 kt)) from the x4 model; 0 when neither is there.
+double HoverSpeedOf(const Json& j) {
+  if (j.contains("metrics") && j["metrics"].contains("hover_speed_radps") &&
+      j["metrics"]["hover_speed_radps"].is_number()) {
+    return j["metrics"]["hover_speed_radps"].get<double>();
+  }
+  const Json& m = j["scenario"]["model"];
+  const auto number = [&](const char* key) { return m.contains(key) && m[key].is_number(); };
+  if (number("mass_kg") && number("gravity_mps2") && number("kt_Ns2") && m["kt_Ns2"].get<double>() > 0) {
+    return std::sqrt(m["mass_kg"].get<double>() * m["gravity_mps2"].get<double>() / (4.0 * m["kt_Ns2"].get<double>()));
+  }
+  return 0.0;
+}
+
+void LoadSummary(const std::string& path, RenderScene* scene) {
+  Json j;
   try {
-    j = nlohmann::json::parse(ReadWholeFile(path));
-  } catch (const nlohmann::json::exception& e) {
+    j = Json::parse(ReadWholeFile(path));
+  } catch (const Json::exception& e) {
     throw InputError(fmt::format("error: {}: not JSON: {}", path, e.what()));
   }
-  const auto get = [&](const char* section, const char* key) -> const nlohmann::json& {
-    const nlohmann::json* s = j.contains("scenario") ? &j["scenario"] : nullptr;
-    if (s == nullptr || !s->contains(section) || !(*s)[section].contains(key)) {
-      throw InputError(fmt::format("error: {}: scenario.{}.{}: missing", path, section, key));
-    }
-    return (*s)[section][key];
-  };
-  try {
-    scene->arm_m = get("model", "arm_m").get<double>();
-    const auto offset = get("disturbance", "offset_m").get<std::vector<double>>();
-    if (offset.size() != 2)
-      throw InputError(fmt::format("error: {}: scenario.disturbance.offset_m: want [x, y]", path));
-    scene->offset_m = {offset[0], offset[1]};
-    const nlohmann::json& s = j["scenario"];
-    if (s["disturbance"].contains("frame")) scene->force_in_body_frame = s["disturbance"]["frame"] == "body";
-    const nlohmann::json& m = s["model"];
-    if (m.contains("mass_kg") && m.contains("gravity_mps2") && m.contains("kt_Ns2") && m["kt_Ns2"].get<double>() > 0) {
-      *hover_radps =
-          std::sqrt(m["mass_kg"].get<double>() * m["gravity_mps2"].get<double>() / (4.0 * m["kt_Ns2"].get<double>()));
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(fmt::format("error: {}: {}", path, e.what()));
+  if (!j.is_object() || !j.contains("scenario") || !j["scenario"].is_object()) {
+    throw InputError(fmt::format("error: {}: scenario: missing", path));
   }
-  if (!(scene->arm_m > 0.0) || !std::isfinite(scene->arm_m)) {
-    throw InputError(fmt::format("error: {}: scenario.model.arm_m: must be a positive number", path));
+  if (!j["scenario"].contains("model") || !j["scenario"]["model"].is_object()) {
+    throw InputError(fmt::format("error: {}: scenario.model: missing", path));
   }
+  scene->rotors = RotorsOf(j, path);
+  PointForceOf(j["scenario"], path, scene);
+  scene->hover_radps = HoverSpeedOf(j);
 }
 
 }  // namespace
@@ -96,22 +162,31 @@ RunLog LoadRun(const std::string& run_dir) {
   std::vector<std::string_view> lines = Split(text, '\n');
   while (!lines.empty() && (lines.back().empty() || lines.back() == "\r")) lines.pop_back();
   if (lines.empty()) throw InputError(fmt::format("error: {}: empty (no header)", csv_path));
+  LoadSummary((fs::path(run_dir) / "summary.json").string(), &log.scene);
 
-  static const char* const kNeeded[] = {"t_s", "roll_rad", "pitch_rad", "yaw_rad",  "x_m",      "y_m",
-                                        "z_m", "w1_radps", "w2_radps",  "w3_radps", "w4_radps", "dist_N"};
-  constexpr size_t kNumNeeded = sizeof kNeeded / sizeof kNeeded[0];
+  // Columns: the state, one speed per rotor of the summary, and Dis(t) when there is a point force.
+  std::vector<std::string> needed = {"t_s", "roll_rad", "pitch_rad", "yaw_rad", "x_m", "y_m", "z_m"};
+  constexpr size_t kFirstRotor = 7;
+  const size_t rotor_count = log.scene.rotors.size();
+  for (size_t i = 0; i < rotor_count; ++i) needed.push_back(fmt::format("w{}_radps", i + 1));
+  if (log.scene.has_point_force) needed.push_back("dist_N");
   std::vector<std::string_view> header = Split(lines[0], ',');
   for (auto& h : header) {
     while (!h.empty() && (h.back() == '\r' || h.back() == ' ')) h.remove_suffix(1);
   }
-  size_t col[kNumNeeded];
-  for (size_t k = 0; k < kNumNeeded; ++k) {
-    const auto it = std::find(header.begin(), header.end(), kNeeded[k]);
-    if (it == header.end()) throw InputError(fmt::format("error: {}: missing column '{}'", csv_path, kNeeded[k]));
+  std::vector<size_t> col(needed.size());
+  for (size_t k = 0; k < needed.size(); ++k) {
+    const auto it = std::find(header.begin(), header.end(), needed[k]);
+    if (it == header.end()) throw InputError(fmt::format("error: {}: missing column '{}'", csv_path, needed[k]));
     col[k] = static_cast<size_t>(it - header.begin());
   }
+  const std::string extra = fmt::format("w{}_radps", rotor_count + 1);
+  if (std::find(header.begin(), header.end(), extra) != header.end()) {
+    throw InputError(
+        fmt::format("error: {}: column '{}', but summary.json has {} rotors", csv_path, extra, rotor_count));
+  }
 
-  double v[kNumNeeded];
+  std::vector<double> v(needed.size());
   for (size_t li = 1; li < lines.size(); ++li) {
     const std::vector<std::string_view> cells = Split(lines[li], ',');
     if (cells.size() != header.size()) {
@@ -119,9 +194,9 @@ RunLog LoadRun(const std::string& run_dir) {
           fmt::format("error: {}:{}: {} values, the header has {}", csv_path, li + 1, cells.size(), header.size()));
     }
     bool finite = true;
-    for (size_t k = 0; k < kNumNeeded; ++k) {
+    for (size_t k = 0; k < needed.size(); ++k) {
       if (!ParseDouble(cells[col[k]], &v[k])) {
-        throw InputError(fmt::format("error: {}:{}: {}: not a number: '{}'", csv_path, li + 1, kNeeded[k],
+        throw InputError(fmt::format("error: {}:{}: {}: not a number: '{}'", csv_path, li + 1, needed[k],
                                      std::string(cells[col[k]])));
       }
       finite = finite && std::isfinite(v[k]);
@@ -134,17 +209,18 @@ RunLog LoadRun(const std::string& run_dir) {
     RenderPose p;
     p.attitude = {v[1], v[2], v[3]};
     p.p_W = Eigen::Vector3d(v[4], v[5], v[6]);
-    p.w_radps = {v[7], v[8], v[9], v[10]};
-    p.dist_N = v[11];
+    p.w_radps.assign(v.begin() + kFirstRotor, v.begin() + static_cast<std::ptrdiff_t>(kFirstRotor + rotor_count));
+    p.dist_N = log.scene.has_point_force ? v.back() : 0.0;
     log.t_s.push_back(v[0]);
-    log.poses.push_back(p);
+    log.poses.push_back(std::move(p));
   }
   if (log.poses.empty()) throw InputError(fmt::format("error: {}: no rows with finite states", csv_path));
 
-  double hover = 0.0;
-  LoadSummary((fs::path(run_dir) / "summary.json").string(), &log.scene, &hover);
+  // No hover speed in the summary: the mean rotor speed of the first row.
+  double hover = log.scene.hover_radps;
   if (!(hover > 0.0)) {
-    for (double w : log.poses.front().w_radps) hover += w / 4.0;
+    hover = 0.0;
+    for (double w : log.poses.front().w_radps) hover += w / static_cast<double>(rotor_count);
   }
   log.scene.hover_radps = hover > 0.0 && std::isfinite(hover) ? hover : 0.0;
   double max_dist = 0.0;

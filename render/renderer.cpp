@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "model/airframe.h"
+
 namespace xquad {
 
 namespace {
@@ -26,10 +28,10 @@ constexpr Rgb kSky{0.88f, 0.91f, 0.95f};
 constexpr Rgb kGround{0.78f, 0.80f, 0.78f};
 constexpr Rgb kGrid{0.60f, 0.63f, 0.60f};
 constexpr Rgb kHub{0.20f, 0.20f, 0.23f};
-constexpr Rgb kFrontArm{0.90f, 0.12f, 0.08f};  // the arms to rotors 1 and 4 (body +x side)
+constexpr Rgb kFrontArm{0.90f, 0.12f, 0.08f};  // the arms on the body's +x side
 constexpr Rgb kRearArm{0.28f, 0.28f, 0.32f};
-constexpr Rgb kCcwRotor{0.10f, 0.40f, 0.95f};  // rotors 1 and 3
-constexpr Rgb kCwRotor{0.10f, 0.72f, 0.25f};   // rotors 2 and 4
+constexpr Rgb kCcwRotor{0.10f, 0.40f, 0.95f};  // counter-clockwise rotors (x4: 1 and 3)
+constexpr Rgb kCwRotor{0.10f, 0.72f, 0.25f};   // clockwise rotors (x4: 2 and 4)
 constexpr Rgb kArrow{1.00f, 0.55f, 0.00f};
 
 void Color(const Rgb& c, float alpha = 1.0f) { glColor4f(c.r, c.g, c.b, alpha); }
@@ -174,27 +176,43 @@ void DrawShadow(const Eigen::Vector3d& p_W, double radius) {
   glDepthMask(GL_TRUE);
 }
 
+// Farthest hub from the centre, in the body's x-y plane [m]: the airframe's size for the shadow and discs.
+double SpanM(const RenderScene& scene) {
+  double span = 0.0;
+  for (const RenderRotor& r : scene.rotors) span = std::max(span, std::hypot(r.p_BR_B.x(), r.p_BR_B.y()));
+  return span;
+}
+
+// Rotor disc radius [m]: at most 0.12 m and 0.65 of the span, and discs of neighbouring hubs do not overlap.
+double DiscRadiusM(const RenderScene& scene) {
+  double r = std::min(0.12, 0.65 * SpanM(scene));
+  for (size_t i = 0; i < scene.rotors.size(); ++i) {
+    for (size_t j = i + 1; j < scene.rotors.size(); ++j) {
+      r = std::min(r, 0.45 * (scene.rotors[i].p_BR_B - scene.rotors[j].p_BR_B).head<2>().norm());
+    }
+  }
+  return r;
+}
+
 // Body-frame drawing: hub, arms, rotor discs. The model-view matrix already holds the body's pose.
 void DrawBody(const RenderScene& scene) {
-  const double L = scene.arm_m;
   const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
   glEnable(GL_LIGHTING);
   Color(kHub);
   DrawBar(Eigen::Vector3d(-0.045, 0, 0), Eigen::Vector3d(0.045, 0, 0), up, 0.09, 0.035);
-  for (int i = 0; i < 4; ++i) {
-    const double b = (2.0 * i + 1.0) * kPi / 4.0;  // rotor azimuth, as model/airframe.cpp
-    const Eigen::Vector3d tip(L * std::cos(b), L * std::sin(b), 0.0);
-    Color(tip.x() > 0 ? kFrontArm : kRearArm);
-    DrawBar(Eigen::Vector3d::Zero(), tip, up, 0.022, 0.016);
+  for (const RenderRotor& r : scene.rotors) {
+    const Eigen::Vector3d& tip = r.p_BR_B;
+    // Arms ahead of the centre are red (a plus frame's side arms, at x = 0 up to rounding, are not).
+    Color(tip.x() > 1e-9 ? kFrontArm : kRearArm);
+    if (tip.head<2>().norm() > 1e-6) DrawBar(Eigen::Vector3d::Zero(), tip, up, 0.022, 0.016);
     Color(kHub);
     DrawTube(tip - Eigen::Vector3d(0, 0, 0.012), tip + Eigen::Vector3d(0, 0, 0.03), 0.016, false);  // motor
   }
   glDisable(GL_LIGHTING);
   glDepthMask(GL_FALSE);  // translucent discs last, not hiding each other
-  const double disc_r = std::min(0.12, 0.65 * L);
-  for (int i = 0; i < 4; ++i) {
-    const double b = (2.0 * i + 1.0) * kPi / 4.0;
-    DrawDisc(Eigen::Vector3d(L * std::cos(b), L * std::sin(b), 0.032), disc_r, i % 2 == 0 ? kCcwRotor : kCwRotor);
+  const double disc_r = DiscRadiusM(scene);
+  for (const RenderRotor& r : scene.rotors) {
+    DrawDisc(r.p_BR_B + Eigen::Vector3d(0, 0, 0.032), disc_r, r.ccw ? kCcwRotor : kCwRotor);
   }
   glDepthMask(GL_TRUE);
 }
@@ -245,18 +263,21 @@ void DrawHud(const RenderScene& scene, const RenderPose& pose, int w, int h) {
   }
   if (scene.hover_radps > 0.0) {
     const double bar_h = 16 * u, bar_w = 3 * u, gap = 1.5 * u, x0 = 4 * u, y0 = 6 * u;
-    for (int i = 0; i < 4; ++i) {
-      const double x = x0 + i * (bar_w + gap);
+    const size_t n = std::min(scene.rotors.size(), pose.w_radps.size());
+    for (size_t i = 0; i < n; ++i) {
+      const double x = x0 + static_cast<double>(i) * (bar_w + gap);
       const double f = std::clamp(pose.w_radps[i] / (2.0 * scene.hover_radps), 0.0, 1.0);
       glColor4f(0.0f, 0.0f, 0.0f, 0.2f);
       rect(x, y0, x + bar_w, y0 + bar_h);
-      Color(i % 2 == 0 ? kCcwRotor : kCwRotor, 1.0f);
+      Color(scene.rotors[i].ccw ? kCcwRotor : kCwRotor, 1.0f);
       rect(x, y0, x + bar_w, y0 + bar_h * f);
     }
     glColor4f(0.0f, 0.0f, 0.0f, 0.6f);  // the hover mark
-    rect(x0 - u, y0 + bar_h / 2 - 0.5 * u, x0 + 4 * (bar_w + gap) - gap + u, y0 + bar_h / 2 + 0.5 * u);
+    const double x1 = x0 + static_cast<double>(n) * (bar_w + gap) - gap;
+    rect(x0 - u, y0 + bar_h / 2 - 0.5 * u, x1 + u, y0 + bar_h / 2 + 0.5 * u);
   }
-  if (scene.arrow_m_per_N > 0.0) {  // disturbance, signed, full scale where the arrow would be 0.4 m
+  if (scene.has_point_force &&
+      scene.arrow_m_per_N > 0.0) {  // disturbance, signed, full scale where the arrow would be 0.4 m
     const double cx = w - 20 * u, y0 = 6 * u, half = 14 * u;
     const double f = std::clamp(pose.dist_N * scene.arrow_m_per_N / 0.4, -1.0, 1.0);
     glColor4f(0.0f, 0.0f, 0.0f, 0.2f);
@@ -270,6 +291,15 @@ void DrawHud(const RenderScene& scene, const RenderPose& pose, int w, int h) {
 }
 
 }  // namespace
+
+std::vector<RenderRotor> X4RenderRotors(double arm_m) {
+  Airframe a;
+  a.arm_m = arm_m;
+  a.layout = Layout::kX4;
+  std::vector<RenderRotor> out;
+  for (const Rotor& r : Rotors(a)) out.push_back({r.p_BR_B, r.spin > 0.0});
+  return out;
+}
 
 struct Renderer::Context {
   OSMesaContext osmesa = nullptr;
@@ -330,13 +360,13 @@ Image Renderer::Render(const RenderScene& scene, const RenderPose& pose, CameraV
   glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
 
   DrawGround();
-  DrawShadow(pose.p_W, 0.55 * scene.arm_m + 0.12);
+  DrawShadow(pose.p_W, 0.55 * SpanM(scene) + 0.12);
 
   const Eigen::Matrix3d R_WB = QuaternionFromEuler(pose.attitude).toRotationMatrix();
   Eigen::Matrix4d T_WB = Eigen::Matrix4d::Identity();
   T_WB.block<3, 3>(0, 0) = R_WB;
   T_WB.block<3, 1>(0, 3) = pose.p_W;
-  DrawDisturbance(scene, pose, R_WB);
+  if (scene.has_point_force) DrawDisturbance(scene, pose, R_WB);
   glPushMatrix();
   glMultMatrixd(T_WB.data());
   DrawBody(scene);

@@ -9,10 +9,15 @@
 #include <fstream>
 #include <string>
 
+#include "config/input_error.h"
+#include "io/csv.h"
+#include "io/summary.h"
+#include "model/airframe.h"
 #include "render/png.h"
 #include "render/render_run.h"
 #include "render/renderer.h"
-#include "config/input_error.h"
+#include "scenario/scenario.h"
+#include "sim/simulation.h"
 
 namespace xquad {
 namespace {
@@ -53,11 +58,25 @@ double ScreenAngleDeg(const Centroid& c, const Image& img) {
   return std::atan2(-(c.y - (img.height - 1) / 2.0), c.x - (img.width - 1) / 2.0) * 180.0 / M_PI;
 }
 
-RenderPose LevelAtOrigin() {
+// A level pose at the origin with `n` rotors at 900 rad/s.
+RenderPose LevelAtOrigin(int n = 4) {
   RenderPose p;
-  p.w_radps = {900, 900, 900, 900};
+  p.w_radps.assign(static_cast<size_t>(n), 900.0);
   return p;
 }
+
+// The scene of a layout built by the model (the rotors a run's summary.json lists).
+RenderScene SceneOf(Layout layout) {
+  Airframe a;
+  a.layout = layout;
+  RenderScene scene;
+  scene.rotors.clear();
+  for (const Rotor& r : Rotors(a)) scene.rotors.push_back({r.p_BR_B, r.spin > 0.0});
+  return scene;
+}
+
+// Counter-clockwise rotor discs' blue, over whatever is beneath them.
+bool CcwBlue(int r, int g, int b) { return b > r + 60 && b > g + 30; }
 
 TEST(RenderTest, SamePoseGivesTheSamePixels) {
   RenderScene scene;
@@ -135,6 +154,34 @@ TEST(RenderTest, RollChangesTheImage) {
   EXPECT_NEAR(ScreenAngleDeg(CentroidOf(top, FrontRed), top), 90.0, 12.0);
 }
 
+TEST(RenderTest, DefaultSceneIsTheX4LayoutOfTheModel) {
+  const RenderScene x4 = SceneOf(Layout::kX4);
+  const RenderScene def;
+  ASSERT_EQ(def.rotors.size(), 4u);
+  for (size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(def.rotors[i].p_BR_B, x4.rotors[i].p_BR_B) << "rotor " << i + 1;
+    EXPECT_EQ(def.rotors[i].ccw, x4.rotors[i].ccw) << "rotor " << i + 1;
+  }
+}
+
+TEST(RenderTest, Hex6DrawsThreeCounterClockwiseDiscsWhereX4DrawsTwo) {
+  Renderer r(kW, kH);
+  const Image x4 = r.Render(SceneOf(Layout::kX4), LevelAtOrigin(4), CameraView::kTopDown);
+  const Image hex6 = r.Render(SceneOf(Layout::kHex6), LevelAtOrigin(6), CameraView::kTopDown);
+  EXPECT_NE(x4.rgb, hex6.rgb);
+  // Same arm and disc radius (0.12 m: neighbouring hex6 hubs are 0.27 m apart), so the blue area scales with
+  // the number of counter-clockwise rotors, 3 / 2; 10% allows for the arms and motors under the discs.
+  const double blue_x4 = static_cast<double>(CentroidOf(x4, CcwBlue).n);
+  const double blue_hex6 = static_cast<double>(CentroidOf(hex6, CcwBlue).n);
+  ASSERT_GT(blue_x4, 50.0);
+  EXPECT_NEAR(blue_hex6 / blue_x4, 1.5, 0.1 * 1.5);
+  // A plus frame's front arm is alone on +x: its red lies on the image's vertical centre line, above the hub.
+  const Image plus = r.Render(SceneOf(Layout::kPlus4), LevelAtOrigin(4), CameraView::kTopDown);
+  const Centroid front = CentroidOf(plus, FrontRed);
+  ASSERT_GT(front.n, 10);
+  EXPECT_NEAR(ScreenAngleDeg(front, plus), 90.0, 3.0);
+}
+
 TEST(RenderTest, PngReadsBackWithTheSameSizeAndPixels) {
   Renderer r(kW, kH);
   RenderPose pose = LevelAtOrigin();
@@ -183,6 +230,16 @@ class RenderRunTest : public ::testing::Test {
         << R"({"scenario": {"model": {"arm_m": 0.27}, "disturbance": {"offset_m": [0.0, 0.19]}}})";
   }
   void TearDown() override { fs::remove_all(dir_); }
+  void WriteSummary(const std::string& json) { std::ofstream(dir_ / "summary.json") << json; }
+  void WriteCsv(const std::string& text) { std::ofstream(dir_ / "timeseries.csv") << text; }
+  std::string LoadError() {
+    try {
+      LoadRun(dir_.string());
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  }
   std::string ErrorOf(const RenderOptions& opt) {
     try {
       RenderRun(opt, nullptr);
@@ -214,6 +271,100 @@ TEST_F(RenderRunTest, BadInputIsAnInputErrorNamingTheFile) {
   EXPECT_EQ(ErrorOf(opt).rfind("error: --width: ", 0), 0u);
   EXPECT_FALSE(fs::exists(dir_ / "video.mp4"));
   EXPECT_FALSE(fs::exists(dir_ / "frames"));
+}
+
+TEST_F(RenderRunTest, OldSummaryGivesTheX4LayoutFromTheArm) {
+  WriteSummary(R"({"scenario": {"model": {"arm_m": 0.3, "mass_kg": 1.05, "gravity_mps2": 9.81, "kt_Ns2": 3.122e-6},
+                    "disturbance": {"offset_m": [0.0, 0.19], "frame": "body"}}})");
+  WriteCsv(
+      "t_s,roll_rad,pitch_rad,yaw_rad,x_m,y_m,z_m,w1_radps,w2_radps,w3_radps,w4_radps,dist_N\n"
+      "0,0,0,0,0,0,0,900,901,902,903,0.1\n");
+  const RunLog log = LoadRun(dir_.string());
+  const std::vector<RenderRotor> x4 = X4RenderRotors(0.3);
+  ASSERT_EQ(log.scene.rotors.size(), 4u);
+  for (size_t i = 0; i < 4; ++i) EXPECT_EQ(log.scene.rotors[i].p_BR_B, x4[i].p_BR_B);
+  EXPECT_EQ(log.poses[0].w_radps, (std::vector<double>{900, 901, 902, 903}));
+  EXPECT_TRUE(log.scene.has_point_force);
+  EXPECT_TRUE(log.scene.force_in_body_frame);
+  EXPECT_EQ(log.scene.hover_radps, std::sqrt(1.05 * 9.81 / (4.0 * 3.122e-6)));  // the x4 formula, as before
+}
+
+TEST_F(RenderRunTest, Hex6RunFolderGivesSixRotorsAsSimulated) {
+  // A real run folder of the hex6 sine case, written as `xquad run` writes it.
+  const Scenario s =
+      LoadScenario(std::string(XQUAD_SOURCE_DIR) + "/scenarios/airframes/hex6_sine.yaml", {{"duration_s", "0.5"}});
+  CsvWriter csv((dir_ / "timeseries.csv").string());
+  const RunResult result = Simulate(s, &csv);
+  csv.Close();
+  ASSERT_EQ(result.status, RunStatus::kOk);
+  WriteJsonFile((dir_ / "summary.json").string(), SummaryJson(s, result));
+
+  const RunLog log = LoadRun(dir_.string());
+  const RotorSet rotors = Rotors(s.model);
+  ASSERT_EQ(rotors.count, 6);
+  ASSERT_EQ(log.scene.rotors.size(), 6u);
+  for (int i = 0; i < 6; ++i) {
+    SCOPED_TRACE(i);
+    EXPECT_EQ(log.scene.rotors[static_cast<size_t>(i)].p_BR_B, rotors[i].p_BR_B);  // JSON numbers round-trip
+    EXPECT_EQ(log.scene.rotors[static_cast<size_t>(i)].ccw, rotors[i].spin > 0.0);
+  }
+  ASSERT_EQ(log.poses.size(), 501u);
+  for (const RenderPose& p : log.poses) EXPECT_EQ(p.w_radps.size(), 6u);
+  EXPECT_EQ(log.scene.hover_radps, result.hover_speed_radps);  // from metrics, not the x4 formula
+  // Dis(0) = 0: the first row hovers, at the mixer's least-squares w² for u1 = m g (a few roundings off).
+  EXPECT_NEAR(log.poses[0].w_radps[5], result.hover_speed_radps, 1e-12 * result.hover_speed_radps);
+  EXPECT_TRUE(log.scene.has_point_force);
+  EXPECT_EQ(log.scene.offset_m, (std::array<double, 2>{0.0, 0.19}));
+  EXPECT_FALSE(log.scene.force_in_body_frame);
+}
+
+TEST_F(RenderRunTest, TheArrowIsTheFirstPointForceOfTheList) {
+  const char* const kRotors = R"("rotors": [{"position_m": [0.27, 0, 0], "spin": "ccw"},
+      {"position_m": [0, 0.27, 0], "spin": "cw"}, {"position_m": [-0.27, 0, 0], "spin": "ccw"},
+      {"position_m": [0, -0.27, 0], "spin": "cw"}])";
+  WriteSummary(std::string("{") + kRotors + R"(, "scenario": {"model": {"arm_m": 0.27}, "disturbances": [
+      {"type": "torque"}, {"type": "point_force", "offset_m": [0.1, -0.2], "frame": "body"},
+      {"type": "point_force", "offset_m": [0.3, 0.3], "frame": "world"}]}})");
+  WriteCsv(
+      "t_s,roll_rad,pitch_rad,yaw_rad,x_m,y_m,z_m,w1_radps,w2_radps,w3_radps,w4_radps,dist_torque_Nm,dist_N,dist2_N\n"
+      "0,0,0,0,0,0,0,900,900,900,900,0.5,0.1,0.3\n");
+  const RunLog log = LoadRun(dir_.string());
+  EXPECT_EQ(log.scene.rotors[1].p_BR_B, Eigen::Vector3d(0, 0.27, 0));
+  EXPECT_FALSE(log.scene.rotors[1].ccw);
+  EXPECT_TRUE(log.scene.has_point_force);
+  EXPECT_EQ(log.scene.offset_m, (std::array<double, 2>{0.1, -0.2}));
+  EXPECT_TRUE(log.scene.force_in_body_frame);
+  EXPECT_EQ(log.poses[0].dist_N, 0.1);
+  EXPECT_EQ(log.scene.hover_radps, 900.0);  // no hover speed in the summary: the first row's mean speed
+
+  // Only a torque: no arrow, and no dist_N column needed.
+  WriteSummary(std::string("{") + kRotors + R"(, "scenario": {"model": {}, "disturbances": [{"type": "torque"}]}})");
+  WriteCsv(
+      "t_s,roll_rad,pitch_rad,yaw_rad,x_m,y_m,z_m,w1_radps,w2_radps,w3_radps,w4_radps,dist_torque_Nm\n"
+      "0,0,0,0,0,0,0,900,900,900,900,0.5\n");
+  EXPECT_FALSE(LoadRun(dir_.string()).scene.has_point_force);
+}
+
+TEST_F(RenderRunTest, BadRotorsAreLocatedByFileAndKey) {
+  const std::string json = (dir_ / "summary.json").string();
+  const std::string csv = (dir_ / "timeseries.csv").string();
+  WriteCsv(
+      "t_s,roll_rad,pitch_rad,yaw_rad,x_m,y_m,z_m,w1_radps,w2_radps,w3_radps,w4_radps,w5_radps,dist_N\n"
+      "0,0,0,0,0,0,0,900,900,900,900,900,0\n");
+  WriteSummary(R"({"rotors": [{"position_m": [0.2, 0, 0], "spin": "ccw"}, {"spin": "cw"}],
+                   "scenario": {"model": {}, "disturbance": {"offset_m": [0, 0.19]}}})");
+  EXPECT_EQ(LoadError(), "error: " + json + ": rotors.1.position_m: missing");
+  WriteSummary(R"({"rotors": [{"position_m": [0.2, 0, 0], "spin": "up"}], "scenario": {"model": {}}})");
+  EXPECT_EQ(LoadError(), "error: " + json + ": rotors.0.spin: want ccw or cw");
+  WriteSummary(R"({"scenario": {"model": {"arm_m": 0.27}, "disturbances": [{"type": "point_force"}]}})");
+  EXPECT_EQ(LoadError(), "error: " + json + ": scenario.disturbances.0.offset_m: missing");
+  // Six rotors in the summary, five speeds in the log; four in the summary, a fifth speed in the log.
+  std::string six = R"({"rotors": [)";
+  for (int i = 0; i < 6; ++i) six += std::string(i ? "," : "") + R"({"position_m": [0.2, 0, 0], "spin": "ccw"})";
+  WriteSummary(six + R"(], "scenario": {"model": {}, "disturbance": {"offset_m": [0, 0.19]}}})");
+  EXPECT_EQ(LoadError(), "error: " + csv + ": missing column 'w6_radps'");
+  WriteSummary(R"({"scenario": {"model": {"arm_m": 0.27}, "disturbance": {"offset_m": [0, 0.19]}}})");
+  EXPECT_EQ(LoadError(), "error: " + csv + ": column 'w5_radps', but summary.json has 4 rotors");
 }
 
 }  // namespace
