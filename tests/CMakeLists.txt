@@ -27,6 +27,7 @@ set(XQUAD_TESTS
   summary_test
   bench_test
   render_test
+  layout_test
   floquet_test
 )
 foreach(t ${XQUAD_TESTS})
