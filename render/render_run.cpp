@@ -107,7 +107,7 @@ void PointForceOf(const Json& scenario, const std::string& path, RenderScene* sc
   } else if (scenario.contains("disturbances") && scenario["disturbances"].is_array()) {
     const Json& list = scenario["disturbances"];
     for (size_t i = 0; i < list.size() && force == nullptr; ++i) {
-      if (list[i].is_object() && list[i].value("type", "") == "point_force") {
+      if (list[i].is_object() && list[i].contains("type") && list[i]["type"] == "point_force") {
         force = &list[i];
         at = fmt::format("scenario.disturbances.{}", i);
       }
