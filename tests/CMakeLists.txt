@@ -6,6 +6,9 @@ set(XQUAD_TESTS
   mixer_test
   attitude_test
   waveform_test
+  disturbances_test
+  controller_registry_test
+  reference_test
   bullet_plant_test
   pd_test
   metrics_test
@@ -49,6 +52,18 @@ target_link_libraries(golden_test PRIVATE nlohmann_json::nlohmann_json GTest::gt
 target_compile_definitions(golden_test PRIVATE XQUAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" XQUAD_BINARY="$<TARGET_FILE:xquad>")
 add_dependencies(golden_test xquad)
 gtest_discover_tests(golden_test DISCOVERY_TIMEOUT 60)
+
+# The layers are enforced by the build: a control source that includes a plant header does not compile (the
+# control layer's include roots do not hold plant/), while one that includes a model header does.
+add_library(layering_against_the_grain EXCLUDE_FROM_ALL layering/control_includes_plant.cpp)
+target_link_libraries(layering_against_the_grain PRIVATE xquad_control)
+add_library(layering_with_the_grain EXCLUDE_FROM_ALL layering/control_includes_model.cpp)
+target_link_libraries(layering_with_the_grain PRIVATE xquad_control)
+add_test(NAME build.include_against_the_grain_fails
+         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target layering_against_the_grain)
+set_tests_properties(build.include_against_the_grain_fails PROPERTIES WILL_FAIL TRUE)
+add_test(NAME build.include_with_the_grain_builds
+         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target layering_with_the_grain)
 
 # CLI smoke tests: the binary itself.
 add_test(NAME cli.help COMMAND xquad --help)

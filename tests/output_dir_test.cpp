@@ -65,7 +65,12 @@ TEST(OutputDir, AFileWhereTheFolderShouldBeIsAnInputError) {
   const test::TempDir tmp;
   const fs::path dir = tmp / "out";
   Write(dir.string(), "a file");
-  EXPECT_THROW(OutputDir(dir.string()), InputError);
+  try {
+    OutputDir out(dir.string(), "--out");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "error: --out: " + dir.string() + ": exists and is not a folder");  // named by the caller
+  }
 }
 
 }  // namespace

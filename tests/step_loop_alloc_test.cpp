@@ -104,6 +104,7 @@ TEST(StepLoop, MemoryIsBoundedWhateverTheDuration) {
     EXPECT_EQ(r.status, RunStatus::kOk);
     return g_peak_bytes.load() - base;
   };
+  peak_of(1.0);  // first run of the process: one-time allocations (registries, statics) out of the way
   const long long short_run = peak_of(100.0);
   const long long long_run = peak_of(300.0);
   EXPECT_EQ(short_run, long_run);
