@@ -95,7 +95,7 @@ AxisMetrics WholeSeriesMetrics(const std::vector<double>& e, double dt_s, double
   m.settling_time_s = settling(0.0, band_rad);
   const size_t last = e.size() - 1;
   const size_t tail = static_cast<double>(last) * dt_s >= 1.0 ? static_cast<size_t>(std::llround(1.0 / dt_s))
-                                                              : static_cast<size_t>(std::llround(0.1 * last));
+                                                              : static_cast<size_t>(std::llround(0.1 * static_cast<double>(last)));
   double sum = 0.0;
   for (size_t k = last - std::min(tail, last); k <= last; ++k) sum += e[k];
   m.steady_state_error_rad = sum / static_cast<double>(std::min(tail, last) + 1);
