@@ -13,9 +13,20 @@
 #include "cli/sweep_command.h"
 #include "cli/validate_command.h"
 #include "config/input_error.h"
+#include "control/controller_registry.h"
+#include "disturbance/disturbance_registry.h"
 #include "xquad/version.h"
 
 namespace {
+
+// The registries' rows, for `xquad run --help`.
+std::string RegisteredTypesText() {
+  std::string text = "controller.type (registered):\n";
+  for (const xquad::ControllerRow& r : xquad::ControllerTypes()) text += std::string("  ") + r.type + ": " + r.summary + "\n";
+  text += "disturbances[i].type (registered; `disturbance:` is one point_force):\n";
+  for (const xquad::DisturbanceRow& r : xquad::DisturbanceTypes()) text += std::string("  ") + r.type + ": " + r.summary + "\n";
+  return text;
+}
 
 // The number of the signal that asked us to stop; the step loop polls it at step boundaries.
 std::atomic<int> g_stop_signal{0};
@@ -53,6 +64,7 @@ int main(int argc, char** argv) {
   AddSetOption(run_cmd, &run.sets);
   run_cmd->add_flag("-q,--quiet", run.quiet, "No summary line on stderr");
   run_cmd->add_flag("--render", render_after_run, "Then render the run: video.mp4 and frames/ (as `xquad render`)");
+  run_cmd->footer(RegisteredTypesText());
 
   ValidateOptions validate;
   CLI::App* validate_cmd = app.add_subcommand(
