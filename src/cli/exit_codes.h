@@ -1,5 +1,5 @@
 #pragma once
-// Exit codes of every command (SPEC §8).
+// Exit codes of every command.
 
 #include <atomic>
 #include <csignal>

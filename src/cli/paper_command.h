@@ -1,5 +1,5 @@
 #pragma once
-// `xquad paper`: the paper's section IV regenerated (SPEC §7, §8).
+// `xquad paper`: the paper's section IV regenerated.
 
 #include <atomic>
 #include <string>

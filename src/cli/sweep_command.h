@@ -1,5 +1,5 @@
 #pragma once
-// `xquad sweep SWEEP.yaml`: every case of a sweep, results.csv in case order (SPEC §8).
+// `xquad sweep SWEEP.yaml`: every case of a sweep, results.csv in case order.
 
 #include <atomic>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// `xquad validate`: one scenario on the three plants, to validation.json and report.md (SPEC §5, §8).
+// `xquad validate`: one scenario on the three plants, to validation.json and report.md.
 
 #include <atomic>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// summary.json of one run (SPEC §8).
+// summary.json of one run.
 
 #include <nlohmann/json.hpp>
 #include <optional>

@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 const char* const kDisturbances[] = {"constant", "sine", "sawtooth", "square"};
 const char* const kCsens[] = {"0.13", "0.15", "0.18"};
 
-// SPEC §7: the paper's roll error (max / RMS, rad), section IV; per disturbance: PD, Csens 0.13, 0.15, 0.18.
+// The paper's roll error (max / RMS, rad), section IV; per disturbance: PD, Csens 0.13, 0.15, 0.18.
 // For comparison only: nothing is tuned to these.
 struct PaperCell {
   double max_rad, rms_rad;

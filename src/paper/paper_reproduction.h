@@ -1,5 +1,5 @@
 #pragma once
-// `xquad paper`: the paper's section IV regenerated (SPEC §7): four disturbances × PD and PDAFC (paper form,
+// `xquad paper`: the paper's section IV regenerated: four disturbances × PD and PDAFC (paper form,
 // Csens 0.13 / 0.15 / 0.18), plus the torque form, 15 s each. Every run goes through exactly what `xquad run`
 // does: LoadScenario(scenarios/paper/<case>.yaml, --set overrides), then Simulate.
 
@@ -22,7 +22,7 @@ struct PaperRun {
   std::string afc_gain;             ///< gain as given to --set; empty unless torque form
   std::string label;                ///< legend and column title, e.g. "PDAFC 0.15"
   std::vector<Override> overrides;  ///< what `xquad run --set` would be given for this row
-  std::optional<double> paper_max_abs_error_rad, paper_rms_error_rad;  ///< SPEC §7; empty where none
+  std::optional<double> paper_max_abs_error_rad, paper_rms_error_rad;  ///< the paper's table (section IV); empty where none
 };
 
 /// The rows, in output order: per disturbance (constant, sine, sawtooth, square), PD, PDAFC 0.13, 0.15,
@@ -51,10 +51,10 @@ struct ClaimCheck {
   std::string evidence;
 };
 
-/// Checks SPEC §7's claims against `outcomes` (same order as `runs`).
+/// Checks the paper's claims (section IV) against `outcomes` (same order as `runs`).
 std::vector<ClaimCheck> CheckClaims(const std::vector<PaperRun>& runs, const std::vector<PaperRunOutcome>& outcomes);
 
-/// paper_table.csv text (SPEC §8 columns and a few more), numbers in shortest round-trip form.
+/// paper_table.csv text (the documented columns and a few more), numbers in shortest round-trip form.
 std::string PaperTableCsv(const std::vector<PaperRun>& runs, const std::vector<PaperRunOutcome>& outcomes);
 
 /// paper_table.md text: ours beside the paper's with the ratio in each cell, then one line per claim.

@@ -5,7 +5,7 @@
 
 namespace xquad {
 
-/// The paper's model, fed by our forces and torques (TotalLoads, SPEC §1 signs). Eq. 10 takes the Euler-angle
+/// The paper's model, fed by our forces and torques (TotalLoads, in our FLU signs). Eq. 10 takes the Euler-angle
 /// rates as body rates, so with (φ, θ, ψ) = roll, pitch, yaw and τ_B the body torques:
 ///   φ̈ = ((Iyy − Izz) θ̇ ψ̇ + τx) / Ixx,  θ̈ = ((Izz − Ixx) φ̇ ψ̇ + τy) / Iyy,  ψ̈ = ((Ixx − Iyy) φ̇ θ̇ + τz) / Izz;
 /// translation (eq. 5) from the world force, v̇ = F_W / m + g. Exact for rotation about one body axis only.

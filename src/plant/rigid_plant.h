@@ -1,5 +1,5 @@
 #pragma once
-// The rigid plant: the exact rigid-body equations of the airframe, integrated by classic RK4 (SPEC §5).
+// The rigid plant: the exact rigid-body equations of the airframe, integrated by classic RK4: the analytic reference.
 
 #include "plant/plant.h"
 

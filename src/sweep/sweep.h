@@ -1,5 +1,5 @@
 #pragma once
-// Sweeps (SPEC §8): a base scenario, fixed `set` overrides and a `grid` of keys; cases are the grid's product,
+// Sweeps: a base scenario, fixed `set` overrides and a `grid` of keys; cases are the grid's product,
 // the first key varying slowest, numbered from 0. Serial here, or on a few threads; the output is the same
 // bytes either way; --shard K/N takes the cases with number mod N = K, and merge joins the shards.
 //

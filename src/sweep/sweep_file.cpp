@@ -1,6 +1,6 @@
 #include "sweep/sweep.h"
 
-// The sweep file: decoding and checking every key of it (SPEC §8's format), with FILE:LINE:COL errors.
+// The sweep file: decoding and checking every key of it, with FILE:LINE:COL errors.
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>

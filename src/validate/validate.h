@@ -1,5 +1,5 @@
 #pragma once
-// Cross-validation (SPEC §5): one scenario, one controller, three plants; how far apart they end up, and
+// Cross-validation: one scenario, one controller, three plants; how far apart they end up, and
 // whether bullet approaches rigid at the first order of its integrator as dt shrinks.
 
 #include <array>
