@@ -28,7 +28,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// What is measured, in report order: the benchmark's name, and the SPEC §8 key of its rate.
+// What is measured, in report order: the benchmark's name, and the report key of its rate.
 struct Case {
   const char* name;
   const char* key;

@@ -1,6 +1,6 @@
 #pragma once
 // `xquad bench`: steps per second of the step loop on each plant, with and without logging, and of a bare
-// Bullet step, measured by Google Benchmark on the paper's sine case (SPEC §8).
+// Bullet step, measured by Google Benchmark on the paper's sine case.
 
 #include <atomic>
 #include <nlohmann/json.hpp>
@@ -14,7 +14,7 @@ struct BenchOptions {
   int repetitions = 3;      ///< repetitions of each benchmark; the report gives their median
 };
 
-/// Runs the benchmarks and returns the report: the SPEC §8 keys (`*_steps_per_s` the median over repetitions of
+/// Runs the benchmarks and returns the report: the documented keys (`*_steps_per_s` the median over repetitions of
 /// wall-clock physics steps per second), the per-repetition samples, and the machine and build facts. Throws
 /// InputError on bad options, std::runtime_error when a benchmark fails. `stop` (may be null) non-zero ends
 /// the measuring early; the report then has "interrupted": true.

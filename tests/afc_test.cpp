@@ -85,7 +85,7 @@ TEST(PaperAfc, ReproducesEqs19To23OnOneStep) {
   EXPECT_NEAR(afc.tau_est_B().y(), -0.0025, 1e-12);
 }
 
-// The step loop's plumbing (SPEC §4 step 2): at step k the law gets the measured rate of step k and the
+// The step loop's plumbing (the law's step 2, W from the applied speeds): at step k the law gets the measured rate of step k and the
 // speeds applied over step k-1, AFC increment included. Replaying the log through a fresh PaperAfc with
 // exactly those inputs must give the logged w_afc bit for bit; feeding it the mixer's speeds, or the
 // speeds of step k, would not.

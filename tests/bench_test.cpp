@@ -1,5 +1,5 @@
 // `xquad bench` without timing anything: the bare Bullet loop does the plant's work, and the report has the
-// SPEC §8 keys with consistent values. No assertion on speed.
+// documented keys with consistent values. No assertion on speed.
 
 #include "bench/bench.h"
 #include "test_support.h"

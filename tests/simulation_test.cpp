@@ -16,7 +16,7 @@ using test::PaperScenario;
 using test::RecordingSink;
 using test::Resolved;
 
-// The PD fixed point under the constant load: KP φ = -A Loye cos φ (SPEC §1), by Newton's method.
+// The PD fixed point under the constant load: KP φ = -A Loye cos φ (the load at +y pushes the left side down), by Newton's method.
 double ConstantCaseEquilibriumRad(double kp, double a_loye) {
   double phi = 0.0;
   for (int i = 0; i < 50; ++i) phi -= (kp * phi + a_loye * std::cos(phi)) / (kp - a_loye * std::sin(phi));
@@ -35,7 +35,7 @@ TEST(Simulation, HoverWithoutDisturbanceStaysLevelAndAtAltitude) {
         {max_att, std::abs(row.attitude.roll_rad), std::abs(row.attitude.pitch_rad), std::abs(row.attitude.yaw_rad)});
     max_dz = std::max(max_dz, std::abs(row.p_WB_W.z()));
   }
-  EXPECT_LT(max_att, 1e-9);  // the issue's bound: only rounding may move a balanced hover
+  EXPECT_LT(max_att, 1e-9);  // only rounding may move a balanced hover
   EXPECT_LT(max_dz, 1e-3);   // 1 mm: the altitude hold absorbs the rounding of m g
   EXPECT_EQ(sink.rows.size(), 10001u);
 }
@@ -47,9 +47,9 @@ TEST(Simulation, ConstantDisturbanceSettlesAtThePdFixedPoint) {
   const auto j = Resolved(s);
   const double a_loye = j["disturbance"]["amplitude_N"].template get<double>() * j["disturbance"]["offset_m"][1].template get<double>();
   const double phi_eq = ConstantCaseEquilibriumRad(j["controller"]["roll"]["kp"].template get<double>(), a_loye);
-  EXPECT_NEAR(phi_eq, -0.3658, 5e-5);  // SPEC §1's number, to its four digits
+  EXPECT_NEAR(phi_eq, -0.3658, 5e-5);  // the documented equilibrium, to its four digits
   // The transient decays as exp(-ζ ω_n t) = exp(-1.5 t): 2e-10 after 15 s; the equilibrium itself
-  // does not depend on the integrator, so 1e-6 (the issue's tolerance) holds with a wide margin.
+  // does not depend on the integrator, so 1e-6 holds with a wide margin.
   EXPECT_NEAR(sink.rows.back().attitude.roll_rad, phi_eq, 1e-6);
 }
 
@@ -68,11 +68,11 @@ TEST(Simulation, SineDisturbanceAmplitudeMatchesTheForcedResponse) {
   const Scenario s = PaperScenario("sine");
   const double peak = LateRollPeakRad(s);
   // The nonlinear steady peak from the exact rigid-body model at dt = 0.1 ms (RK4; its own error is far
-  // below 1e-6 rad there): the reference the issue's 0.3997 rad comes from.
+  // below 1e-6 rad there): the reference the README's 0.3997 rad comes from.
   const double exact = LateRollPeakRad(PaperScenario("sine", {{"physics.plant", "rigid"}, {"physics.dt_s", "0.0001"}}));
-  EXPECT_NEAR(exact, 0.3997, 5e-5);  // the issue's number, to its four digits
+  EXPECT_NEAR(exact, 0.3997, 5e-5);  // the README's number, to its four digits
   // Bullet at dt = 1 ms: first-order error ≈ 0.6·dt rad (issue 3's convergence study) = 0.15% of the peak;
-  // ±0.5% (the issue's band) holds it with margin.
+  // ±0.5% holds it with margin.
   EXPECT_NEAR(peak, exact, 0.005 * exact);
   // Linear closed form A Loye / |KP - I ω² + j KD ω| = 0.409 rad; the cos φ lever arm lowers the
   // nonlinear peak below it, by ~2.3%.

@@ -143,7 +143,7 @@ TEST(Sweep, ResultsRowsEqualSingleRunsInCaseOrder) {
   }
 }
 
-// -j changes no byte of results.csv (SPEC §8).
+// -j changes no byte of results.csv.
 TEST(Sweep, ResultsCsvIsTheSameBytesForOneAndThreeJobs) {
   const TempDir dir;
   const Sweep s = LoadSweep(dir.Write("s.yaml", "base: " + kBase +
