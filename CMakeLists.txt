@@ -7,6 +7,9 @@ endif()
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# The layers are compiled once into one shared library, libxquad.so: plug-ins link it, and so share its registries.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+include(GNUInstallDirs)
 
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -30,9 +33,11 @@ configure_file(src/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/xquad/vers
 # Layers. Each is one library whose headers are reachable only through its own include root
 # (build/include/<layer>/<folder> -> src/<folder>), so a header of a layer not linked as a dependency is not
 # found: an #include against the grain fails to compile. The README's layout table lists the same edges.
+# A layer is an OBJECT library: its objects go into libxquad.so (core layers) or the executable (cli, bench,
+# render), never into two places at once.
 function(xquad_layer name)
   cmake_parse_arguments(L "" "" "FOLDERS;SOURCES;PUBLIC;PRIVATE" ${ARGN})
-  add_library(xquad_${name} ${L_SOURCES})
+  add_library(xquad_${name} OBJECT ${L_SOURCES})
   set(root ${CMAKE_CURRENT_BINARY_DIR}/include/${name})
   foreach(folder ${L_FOLDERS})
     get_filename_component(leaf ${folder} NAME)
@@ -41,15 +46,15 @@ function(xquad_layer name)
       file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${folder} ${root}/${leaf} SYMBOLIC)
     endif()
   endforeach()
-  target_include_directories(xquad_${name} PUBLIC ${root})
+  target_include_directories(xquad_${name} PUBLIC $<BUILD_INTERFACE:${root}>)
   target_compile_options(xquad_${name} PRIVATE ${XQUAD_WARNINGS})
   target_link_libraries(xquad_${name} PUBLIC ${L_PUBLIC} PRIVATE ${L_PRIVATE})
 endfunction()
 
 # config: the YAML tree with sources, located errors, invariant checks, struct decoding.
-xquad_layer(config FOLDERS src/config SOURCES src/config/yaml_tree.cpp src/config/suggest.cpp
+xquad_layer(config FOLDERS src/config SOURCES src/config/yaml_tree.cpp src/config/suggest.cpp src/config/data_dir.cpp
             PUBLIC yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
-target_include_directories(xquad_config PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(xquad_config PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
 # model: the airframe and its rotors, attitude, allocation and mixer, the loads of a step.
 xquad_layer(model FOLDERS src/model
             SOURCES src/model/airframe.cpp src/model/attitude.cpp src/model/mixer.cpp src/model/loads.cpp
@@ -73,9 +78,8 @@ xquad_layer(disturbance FOLDERS src/disturbance
                     src/disturbance/disturbance_registry.cpp
             PUBLIC xquad_model xquad_config)
 # scenario: a whole run's config from YAML and --set, decoded through the registries.
-xquad_layer(scenario FOLDERS src/scenario SOURCES src/scenario/scenario.cpp
+xquad_layer(scenario FOLDERS src/scenario SOURCES src/scenario/scenario.cpp src/scenario/plugin.cpp
             PUBLIC xquad_config xquad_model xquad_plant xquad_control xquad_disturbance)
-target_compile_definitions(xquad_scenario PRIVATE XQUAD_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
 # metrics: error metrics computed as a run goes.
 xquad_layer(metrics FOLDERS src/metrics SOURCES src/metrics/metrics.cpp)
 # sim: the step loop as a pipeline (sense, control, actuate, disturb, step, check, record); runs in parallel.
@@ -93,14 +97,39 @@ xquad_layer(studies FOLDERS src/validate src/paper src/sweep
             SOURCES src/validate/validate.cpp src/paper/paper_reproduction.cpp src/paper/paper_figures.cpp
                     src/sweep/sweep_file.cpp src/sweep/sweep.cpp
             PUBLIC xquad_io)
-target_compile_definitions(xquad_studies PRIVATE XQUAD_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 
 # analysis: the Floquet stability analysis of the PD loop about the periodic roll of the sine case.
 xquad_layer(analysis FOLDERS src/analysis SOURCES src/analysis/floquet.cpp PUBLIC xquad_scenario)
 
+# libxquad.so: every layer below the command line. Its public headers keep their layer folders
+# (#include "control/controller.h"); Bullet stays private.
+set(XQUAD_CORE_LAYERS config model plant control disturbance scenario metrics sim io studies analysis)
+add_library(xquad_lib SHARED)
+set_target_properties(xquad_lib PROPERTIES OUTPUT_NAME xquad EXPORT_NAME xquad VERSION ${PROJECT_VERSION}
+                                           SOVERSION ${PROJECT_VERSION_MAJOR})
+foreach(layer ${XQUAD_CORE_LAYERS})
+  target_sources(xquad_lib PRIVATE $<TARGET_OBJECTS:xquad_${layer}>)
+  target_include_directories(xquad_lib PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include/${layer}>)
+endforeach()
+target_include_directories(xquad_lib PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/xquad>)
+target_link_libraries(xquad_lib
+  PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json
+  PRIVATE bullet_float64 Threads::Threads ${CMAKE_DL_LIBS})
+add_library(xquad::xquad ALIAS xquad_lib)
+
 # Everything below the command line, for the tests and the benchmarks.
 add_library(xquad_core INTERFACE)
-target_link_libraries(xquad_core INTERFACE xquad_studies xquad_analysis)
+target_link_libraries(xquad_core INTERFACE xquad_lib)
+
+# The data the binary finds at run time (../share/xquad beside bin/, or share/xquad beside it in the build
+# tree, or $XQUAD_DATA_DIR): the build tree gets the installed layout.
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/share/xquad)
+foreach(data models scenarios)
+  if(NOT EXISTS ${CMAKE_CURRENT_BINARY_DIR}/share/xquad/${data})
+    file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${data} ${CMAKE_CURRENT_BINARY_DIR}/share/xquad/${data} SYMBOLIC)
+  endif()
+endforeach()
 
 # The commands (argument structs in, exit codes out), then the thin executable that parses the command line.
 xquad_layer(cli FOLDERS src/cli
@@ -110,8 +139,7 @@ xquad_layer(cli FOLDERS src/cli
 
 # `xquad bench`: Google Benchmark measures the step loop on each plant and a bare Bullet step.
 xquad_layer(bench FOLDERS bench SOURCES bench/bench.cpp PUBLIC xquad_io PRIVATE benchmark::benchmark)
-target_compile_definitions(xquad_bench PRIVATE XQUAD_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios"
-                                               XQUAD_BUILD_TYPE="$<CONFIG>")
+target_compile_definitions(xquad_bench PRIVATE XQUAD_BUILD_TYPE="$<CONFIG>")
 
 # `xquad render`: off-screen OpenGL (OSMesa) frames of logged states, PNG (libpng), H.264 through ffmpeg.
 # Only the executable links it; the core library knows nothing of it.
@@ -126,7 +154,28 @@ xquad_layer(render FOLDERS render
 
 add_executable(xquad src/cli/main.cpp src/cli/render_command.cpp)
 target_compile_options(xquad PRIVATE ${XQUAD_WARNINGS})
-target_link_libraries(xquad PRIVATE xquad_cli xquad_bench xquad_render CLI11::CLI11)
+target_link_libraries(xquad PRIVATE xquad_cli xquad_bench xquad_render xquad_lib CLI11::CLI11)
+# Installed, the binary finds libxquad.so in ../lib.
+set_target_properties(xquad PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+# `cmake --install BUILD --prefix P`: P/bin/xquad, P/lib/libxquad.so, P/include/xquad/<layer>/*.h,
+# P/share/xquad/{models,scenarios}, and the CMake package for find_package(xquad).
+install(TARGETS xquad RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS xquad_lib EXPORT xquadTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+foreach(folder config model plant control disturbance scenario metrics sim io validate paper sweep analysis)
+  install(DIRECTORY src/${folder} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/xquad FILES_MATCHING PATTERN "*.h"
+          PATTERN "bullet_common.h" EXCLUDE)
+endforeach()
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/xquad/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/xquad/xquad)
+install(DIRECTORY models scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/xquad)
+include(CMakePackageConfigHelpers)
+set(XQUAD_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/xquad)
+install(EXPORT xquadTargets NAMESPACE xquad:: DESTINATION ${XQUAD_CMAKE_DIR})
+configure_package_config_file(cmake/xquadConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/xquadConfig.cmake
+                              INSTALL_DESTINATION ${XQUAD_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/xquadConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/xquadConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/xquadConfigVersion.cmake
+        DESTINATION ${XQUAD_CMAKE_DIR})
 
 option(XQUAD_BUILD_TESTS "Build the GoogleTest suite" ON)
 if(XQUAD_BUILD_TESTS)

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "config/data_dir.h"
 #include "io/csv.h"
 #include "model/airframe.h"
 #include "plant/bullet_bare.h"
@@ -41,7 +42,7 @@ constexpr Case kCases[] = {
     {"bare_bullet", "bare_bullet_steps_per_s"},
 };
 
-std::string SineScenarioPath() { return (fs::path(XQUAD_SCENARIOS_DIR) / "paper" / "sine.yaml").string(); }
+std::string SineScenarioPath() { return (fs::path(DataDir()) / "scenarios" / "paper" / "sine.yaml").string(); }
 
 constexpr double kMaxWarmupS = 0.1;  // untimed run-in of each benchmark [s]
 

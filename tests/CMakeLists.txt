@@ -53,6 +53,32 @@ target_compile_definitions(golden_test PRIVATE XQUAD_SOURCE_DIR="${PROJECT_SOURC
 add_dependencies(golden_test xquad)
 gtest_discover_tests(golden_test DISCOVERY_TIMEOUT 60)
 
+# Plug-ins: the example (built in-tree here; CI also builds it against the installed package) and broken ones.
+add_library(example_lqr_plugin MODULE ${PROJECT_SOURCE_DIR}/examples/custom_controller/example_lqr.cpp)
+target_link_libraries(example_lqr_plugin PRIVATE xquad_lib)
+foreach(p no_entry wrong_abi duplicate)
+  add_library(${p}_plugin MODULE plugins/${p}_plugin.cpp)
+  target_link_libraries(${p}_plugin PRIVATE xquad_lib)
+endforeach()
+add_executable(plugin_test plugin_test.cpp)
+target_compile_options(plugin_test PRIVATE ${XQUAD_WARNINGS})
+target_link_libraries(plugin_test PRIVATE xquad_core GTest::gmock GTest::gtest_main)
+target_compile_definitions(plugin_test PRIVATE XQUAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  XQUAD_EXAMPLE_PLUGIN="$<TARGET_FILE:example_lqr_plugin>" XQUAD_NO_ENTRY_PLUGIN="$<TARGET_FILE:no_entry_plugin>"
+  XQUAD_WRONG_ABI_PLUGIN="$<TARGET_FILE:wrong_abi_plugin>" XQUAD_DUPLICATE_PLUGIN="$<TARGET_FILE:duplicate_plugin>")
+add_dependencies(plugin_test example_lqr_plugin no_entry_plugin wrong_abi_plugin duplicate_plugin)
+gtest_discover_tests(plugin_test DISCOVERY_TIMEOUT 60)
+# A bad plug-in on the command line: exit 2, nothing written.
+add_test(NAME cli.bad_plugin_exits_2_writes_nothing
+  COMMAND sh -c "rm -rf \"$1\"; \"$0\" run --plugin \"$2\" --out \"$1\" -q; rc=$?; test $rc -eq 2 && test ! -e \"$1\""
+          $<TARGET_FILE:xquad> ${CMAKE_CURRENT_BINARY_DIR}/bad_plugin_run $<TARGET_FILE:wrong_abi_plugin>)
+# The installed package: install into a temporary prefix, build the example against it alone, run its scenario
+# with the installed binary from another folder.
+add_test(NAME install.example_plugin_from_the_installed_package
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/install_test)
+set_tests_properties(install.example_plugin_from_the_installed_package PROPERTIES TIMEOUT 600)
+
 # The layers are enforced by the build: a control source that includes a plant header does not compile (the
 # control layer's include roots do not hold plant/), while one that includes a model header does.
 add_library(layering_against_the_grain EXCLUDE_FROM_ALL layering/control_includes_plant.cpp)

@@ -1,6 +1,9 @@
-// The step loop must not allocate (issue 2; later issues measure its speed). This binary replaces the
+// The step loop must not allocate (its speed is measured by xquad bench). This binary replaces the
 // global operator new, and Bullet's own allocator hook, to count allocations: a run of 2N steps must
 // allocate exactly as often as a run of N steps, so nothing allocates per step — set-up may.
+
+// This file replaces the global operator new with malloc on purpose, so GCC's new/free pairing check does not apply.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 
 #include <LinearMath/btAlignedAllocator.h>
 #include <malloc.h>

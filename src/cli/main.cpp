@@ -12,9 +12,11 @@
 #include "cli/run_command.h"
 #include "cli/sweep_command.h"
 #include "cli/validate_command.h"
+#include "config/data_dir.h"
 #include "config/input_error.h"
 #include "control/controller_registry.h"
 #include "disturbance/disturbance_registry.h"
+#include "scenario/plugin.h"
 #include "xquad/version.h"
 
 namespace {
@@ -32,6 +34,13 @@ std::string RegisteredTypesText() {
 std::atomic<int> g_stop_signal{0};
 
 extern "C" void OnStopSignal(int sig) { g_stop_signal.store(sig); }
+
+// --plugin LIB.so, repeatable: loaded before the scenario, so its types can be named there.
+void AddPluginOption(CLI::App* cmd, std::vector<std::string>* plugins) {
+  cmd->add_option("--plugin", *plugins, "Load a plug-in (a shared library built against the xquad package); repeatable")
+      ->allow_extra_args(false)
+      ->take_all();
+}
 
 // --set key.path=value, repeatable; one value per --set, so a positional after it stays positional.
 void AddSetOption(CLI::App* cmd, std::vector<std::string>* sets) {
@@ -56,12 +65,16 @@ int main(int argc, char** argv) {
   RunOptions run;
   bool render_after_run = false;
   CLI::App* run_cmd = app.add_subcommand("run", "Run one scenario headless: timeseries.csv and summary.json");
-  run_cmd->add_option("scenario", run.scenario_path, "Scenario YAML (default: the embedded paper sine case)")
-      ->check(CLI::ExistingFile);
+  run_cmd->add_option("scenario", run.scenario_path,
+                      "Scenario YAML (default: the embedded paper sine case); a relative path not found from the "
+                      "working directory is looked up in the data folder (" +
+                          (DataDir().empty() ? DataDirSearchText() : DataDir()) + ")");
   run_cmd->add_option("--out", run.out_dir, "Result folder (default: results/<scenario name>)");
   run_cmd->add_option("--plant", run.plant, "Plant model, overrides physics.plant")
       ->check(CLI::IsMember({"bullet", "rigid", "paper"}));
+  std::vector<std::string> plugins;
   AddSetOption(run_cmd, &run.sets);
+  AddPluginOption(run_cmd, &plugins);
   run_cmd->add_flag("-q,--quiet", run.quiet, "No summary line on stderr");
   run_cmd->add_flag("--render", render_after_run, "Then render the run: video.mp4 and frames/ (as `xquad render`)");
   run_cmd->footer(RegisteredTypesText());
@@ -69,9 +82,11 @@ int main(int argc, char** argv) {
   ValidateOptions validate;
   CLI::App* validate_cmd = app.add_subcommand(
       "validate", "Cross-validate one scenario on the bullet, rigid and paper plants: validation.json, report.md");
-  validate_cmd->add_option("scenario", validate.scenario_path, "Scenario YAML")->required()->check(CLI::ExistingFile);
+  validate_cmd->add_option("scenario", validate.scenario_path, "Scenario YAML (else looked up in the data folder)")
+      ->required();
   validate_cmd->add_option("--out", validate.out_dir, "Result folder (default: results/<scenario name>/validation)");
   AddSetOption(validate_cmd, &validate.sets);
+  AddPluginOption(validate_cmd, &plugins);
   validate_cmd->add_flag("-q,--quiet", validate.quiet, "No report on stdout");
 
   PaperCommandOptions paper;
@@ -83,9 +98,9 @@ int main(int argc, char** argv) {
 
   SweepCommandOptions sweep;
   CLI::App* sweep_cmd = app.add_subcommand("sweep", "Run every case of a sweep file: results.csv in case order");
-  sweep_cmd->add_option("sweep", sweep.sweep_path, "Sweep YAML (base, set, grid)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  sweep_cmd->add_option("sweep", sweep.sweep_path, "Sweep YAML (base, set, grid; else looked up in the data folder)")
+      ->required();
+  AddPluginOption(sweep_cmd, &plugins);
   sweep_cmd->add_option("--out", sweep.out_dir, "Result folder (default: results/<sweep name>)");
   sweep_cmd->add_option("-j,--jobs", sweep.jobs, "Cases at once (outputs are the same bytes whatever N)")
       ->check(CLI::Range(1, 256));
@@ -146,6 +161,7 @@ int main(int argc, char** argv) {
   }
 
   try {
+    for (const std::string& p : plugins) LoadPlugin(p, "--plugin");
     if (run_cmd->parsed()) {
       std::string run_dir;
       const int rc = RunCommand(run, &g_stop_signal, &run_dir);

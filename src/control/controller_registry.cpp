@@ -7,12 +7,25 @@
 
 namespace xquad {
 
-const std::vector<ControllerRow>& ControllerTypes() {
-  static const std::vector<ControllerRow> rows = {
+namespace {
+
+// The built-in rows, then what plug-ins add.
+std::vector<ControllerRow>& Rows() {
+  static std::vector<ControllerRow> rows = {
       PdControllerRow(),
       PdAfcControllerRow(),
   };
   return rows;
+}
+
+}  // namespace
+
+const std::vector<ControllerRow>& ControllerTypes() { return Rows(); }
+
+bool RegisterControllerType(const ControllerRow& row) {
+  if (FindControllerType(row.type) != nullptr) return false;
+  Rows().push_back(row);
+  return true;
 }
 
 const ControllerRow* FindControllerType(const std::string& type) {

@@ -48,6 +48,10 @@ const std::vector<ControllerRow>& ControllerTypes();
 /// The row of `type`, or nullptr.
 const ControllerRow* FindControllerType(const std::string& type);
 
+/// Appends a row (a plug-in's, at start-up, before any run: the table is not locked). Returns false, and adds
+/// nothing, when the type name is taken.
+bool RegisterControllerType(const ControllerRow& row);
+
 /// Decodes a `controller` map with `row`: keys that only other rows know are accepted with a warning (so a
 /// resolved scenario of any type loads back), keys in `skip` (those the caller decodes itself: type, rate_Hz)
 /// silently; any other unknown key is an error.

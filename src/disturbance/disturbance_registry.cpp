@@ -5,12 +5,25 @@
 
 namespace xquad {
 
-const std::vector<DisturbanceRow>& DisturbanceTypes() {
-  static const std::vector<DisturbanceRow> rows = {
+namespace {
+
+// The built-in rows, then what plug-ins add.
+std::vector<DisturbanceRow>& Rows() {
+  static std::vector<DisturbanceRow> rows = {
       PointForceRow(),
       TorqueRow(),
   };
   return rows;
+}
+
+}  // namespace
+
+const std::vector<DisturbanceRow>& DisturbanceTypes() { return Rows(); }
+
+bool RegisterDisturbanceType(const DisturbanceRow& row) {
+  if (FindDisturbanceType(row.type) != nullptr) return false;
+  Rows().push_back(row);
+  return true;
 }
 
 const DisturbanceRow* FindDisturbanceType(const std::string& type) {

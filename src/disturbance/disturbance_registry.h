@@ -37,4 +37,8 @@ const std::vector<DisturbanceRow>& DisturbanceTypes();
 /// The row of `type`, or nullptr.
 const DisturbanceRow* FindDisturbanceType(const std::string& type);
 
+/// Appends a row (a plug-in's, at start-up, before any run). Returns false, and adds nothing, when the type
+/// name is taken.
+bool RegisterDisturbanceType(const DisturbanceRow& row);
+
 }  // namespace xquad

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "config/data_dir.h"
 #include "io/csv.h"
 #include "io/output_dir.h"
 #include "io/progress.h"
@@ -165,7 +166,7 @@ std::vector<PaperRun> PaperRuns() {
 }
 
 std::string PaperScenarioPath(const std::string& disturbance) {
-  return (fs::path(XQUAD_SCENARIOS_DIR) / "paper" / (disturbance + ".yaml")).string();
+  return (fs::path(DataDir()) / "scenarios" / "paper" / (disturbance + ".yaml")).string();
 }
 
 std::vector<ClaimCheck> CheckClaims(const std::vector<PaperRun>& runs, const std::vector<PaperRunOutcome>& out) {

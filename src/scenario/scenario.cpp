@@ -11,10 +11,12 @@
 
 #include <Eigen/LU>
 
+#include "config/data_dir.h"
 #include "config/decode.h"
 #include "config/input_error.h"
 #include "config/yaml_tree.h"
 #include "disturbance/point_force.h"
+#include "scenario/plugin.h"
 
 namespace xquad {
 namespace {
@@ -39,7 +41,7 @@ std::string ResolveModelPath(const std::string& name, const std::string& base_di
   const fs::path p(name);
   if (p.is_absolute()) return p.string();
   if (!base_dir.empty() && fs::exists(fs::path(base_dir) / p)) return (fs::path(base_dir) / p).string();
-  return (fs::path(XQUAD_MODELS_DIR) / p).string();
+  return (fs::path(DataDir()) / "models" / p).string();
 }
 
 // A scalar `model` is a file name: replace it by that file's tree (errors there name that file).
@@ -59,10 +61,25 @@ std::string ExpandModel(YamlTree* tree) {
   const std::string path = ResolveModelPath(m.Scalar(), base_dir);
   if (!fs::is_regular_file(path)) {
     throw InputError(fmt::format("error: {}: model: no model file '{}' (looked beside the scenario and in {})", where,
-                                 m.Scalar(), XQUAD_MODELS_DIR));
+                                 m.Scalar(),
+                                 DataDir().empty() ? "no data folder: looked in " + DataDirSearchText()
+                                                   : (fs::path(DataDir()) / "models").string()));
   }
   tree->Graft("model", YamlTree::LoadFile(path));
   return path;
+}
+
+// `plugins:` entries, resolved beside the scenario file (from --set: the working directory), loaded before the
+// registry sections are decoded; written back as absolute paths.
+void LoadScenarioPlugins(const YamlTree& tree, std::vector<std::string>* plugins) {
+  const std::string file = tree.FileOf("plugins");
+  const fs::path base = tree.FromOverride("plugins") || file.empty() ? fs::path(".") : fs::path(file).parent_path();
+  for (size_t i = 0; i < plugins->size(); ++i) {
+    std::string& p = (*plugins)[i];
+    const fs::path path = fs::path(p).is_absolute() ? fs::path(p) : base / p;
+    LoadPlugin(path.string(), fmt::format("{}: plugins.{}", tree.Where(fmt::format("plugins.{}", i)), i));
+    p = fs::absolute(path).lexically_normal().string();
+  }
 }
 
 void ValidateRotors(const Airframe& a, const Decoder& d) {
@@ -236,7 +253,8 @@ Override ParseOverride(const std::string& text) {
 const char* DefaultScenarioYaml() { return kDefaultScenario; }
 
 Scenario LoadScenario(const std::string& path, const std::vector<Override>& overrides) {
-  YamlTree tree = path.empty() ? YamlTree::Parse(kDefaultScenario, "<embedded default>") : YamlTree::LoadFile(path);
+  YamlTree tree = path.empty() ? YamlTree::Parse(kDefaultScenario, "<embedded default>")
+                               : YamlTree::LoadFile(ResolveDataFile(path));
   // A --set of `model` itself picks the file first; --set model.X then overrides that file's values.
   for (const Override& o : overrides) {
     if (o.key_path == "model") tree.Set(o.key_path, o.yaml_value, o.source);
@@ -254,6 +272,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<Override>& over
     return std::nullopt;
   });
   decoder.Decode(tree.root(), "", s);
+  LoadScenarioPlugins(tree, &s.plugins);
   const Decoder strict(tree, &s.warnings);
   // `rotors:` makes the layout custom; a named layout beside a list is a contradiction.
   if (!s.model.rotors.empty()) {

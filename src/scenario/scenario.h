@@ -93,6 +93,7 @@ struct Scenario {
   std::string name = "default";
   double duration_s = 15.0;  ///< simulated time [s]
   std::uint64_t seed = 0;    ///< seeds every random number of the run
+  std::vector<std::string> plugins;  ///< plug-in libraries loaded before decoding (absolute once loaded)
   PhysicsConfig physics;
   Airframe model;
   ControllerSpec controller;                  ///< decoded by the registry (not in Fields)
@@ -112,6 +113,7 @@ struct Scenario {
     f("name", s.name);
     f("duration_s", s.duration_s);
     f("seed", s.seed);
+    f("plugins", s.plugins);
     f("physics", s.physics);
     f("model", s.model);
     f("reference", s.reference);

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <utility>
 
+#include "config/data_dir.h"
 #include "io/csv.h"
 #include "config/input_error.h"
 #include "config/suggest.h"
@@ -274,7 +275,8 @@ std::vector<std::string> RangeValues(double from, double to, double step) {
   return out;
 }
 
-Sweep LoadSweep(const std::string& path) {
+Sweep LoadSweep(const std::string& given_path) {
+  const std::string path = ResolveDataFile(given_path);  // from the working directory, else the data folder
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);

@@ -1,0 +1,52 @@
+#include "config/data_dir.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <system_error>
+#include <vector>
+
+namespace xquad {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<fs::path> Candidates() {
+  std::vector<fs::path> c;
+  if (const char* env = std::getenv("XQUAD_DATA_DIR"); env != nullptr && *env != '\0') c.emplace_back(env);
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    c.push_back(exe.parent_path().parent_path() / "share" / "xquad");
+    c.push_back(exe.parent_path() / "share" / "xquad");
+  }
+  return c;
+}
+
+}  // namespace
+
+const std::string& DataDir() {
+  static const std::string dir = [] {
+    std::error_code ec;
+    for (const fs::path& p : Candidates()) {
+      if (fs::is_directory(p / "models", ec)) return p.lexically_normal().string();
+    }
+    return std::string();
+  }();
+  return dir;
+}
+
+std::string DataDirSearchText() {
+  std::string text;
+  for (const fs::path& p : Candidates()) text += (text.empty() ? "" : ", ") + p.lexically_normal().string();
+  return text.empty() ? "$XQUAD_DATA_DIR (unset)" : text;
+}
+
+std::string ResolveDataFile(const std::string& path) {
+  std::error_code ec;
+  const fs::path p(path);
+  if (path.empty() || p.is_absolute() || fs::exists(p, ec) || DataDir().empty()) return path;
+  const fs::path in_data = fs::path(DataDir()) / p;
+  return fs::is_regular_file(in_data, ec) ? in_data.string() : path;
+}
+
+}  // namespace xquad
