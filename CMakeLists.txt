@@ -81,7 +81,7 @@ xquad_layer(disturbance FOLDERS src/disturbance
 xquad_layer(scenario FOLDERS src/scenario SOURCES src/scenario/scenario.cpp src/scenario/plugin.cpp
             PUBLIC xquad_config xquad_model xquad_plant xquad_control xquad_disturbance)
 # metrics: error metrics computed as a run goes.
-xquad_layer(metrics FOLDERS src/metrics SOURCES src/metrics/metrics.cpp)
+xquad_layer(metrics FOLDERS src/metrics SOURCES src/metrics/metrics.cpp PRIVATE xquad_config)
 # sim: the step loop as a pipeline (sense, control, actuate, disturb, step, check, record); runs in parallel.
 xquad_layer(sim FOLDERS src/sim
             SOURCES src/sim/sense.cpp src/sim/actuate.cpp src/sim/disturb.cpp src/sim/check.cpp src/sim/record.cpp

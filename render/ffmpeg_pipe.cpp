@@ -14,6 +14,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "config/input_error.h"
+
 extern char** environ;
 
 namespace xquad {
@@ -63,7 +65,7 @@ FfmpegPipe::FfmpegPipe(const std::string& ffmpeg_path, const std::string& mp4_pa
   ::close(fds[0]);
   if (rc != 0) {
     ::close(fds[1]);
-    throw std::runtime_error(fmt::format("cannot start {}: {}", ffmpeg_path, std::strerror(rc)));
+    throw EnvironmentError(fmt::format("cannot start {} (Debian: apt-get install ffmpeg): {}", ffmpeg_path, std::strerror(rc)));
   }
   pid_ = pid;
   fd_ = fds[1];

@@ -273,9 +273,8 @@ bool RenderRun(const RenderOptions& opt, const std::atomic<int>* stop) {
   // Without ffmpeg there is no video: fail before writing anything (no PNG-only half result).
   const std::string ffmpeg = FindFfmpeg();
   if (ffmpeg.empty()) {
-    throw InputError(
-        "error: ffmpeg: not found on PATH; `xquad render` pipes frames to it for video.mp4 "
-        "(Debian: apt-get install ffmpeg)");
+    throw EnvironmentError(
+        "ffmpeg: not found on PATH; `xquad render` pipes frames to it for video.mp4 (Debian: apt-get install ffmpeg)");
   }
 
   OutputDir out(opt.run_dir, "RUNDIR");

@@ -107,7 +107,8 @@ add_test(NAME cli.validate_sine
 foreach(check bad_input_writes_nothing failed_run_keeps_previous_results same_bytes_twice diverged_exits_3
               interrupt_exits_130 terminate_exits_143
               validate_exits_1_when_out_of_tolerance validate_bad_input_exits_2_writes_nothing plant_flag_wins_over_set
-              run_render_writes_video_and_frames)
+              run_render_writes_video_and_frames write_failure_exits_74 internal_error_exits_70
+              missing_ffmpeg_exits_74)
   add_test(NAME cli.${check}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_smoke.sh ${check} $<TARGET_FILE:xquad> ${CMAKE_CURRENT_BINARY_DIR}/cli_${check})
 endforeach()

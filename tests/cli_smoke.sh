@@ -23,6 +23,26 @@ case "$check" in
     "$xquad" run --set duration_s=2 --out "$work/a" -q && "$xquad" run --set duration_s=2 --out "$work/b" -q || fail "run failed"
     cmp "$work/a/timeseries.csv" "$work/b/timeseries.csv" || fail "timeseries.csv differs between identical runs"
     ;;
+  write_failure_exits_74)
+    # A file that cannot be written (a 1 KiB file-size limit, SIGXFSZ ignored): the environment, not the input.
+    (trap '' XFSZ; ulimit -f 1; "$xquad" run --out "$work/out" -q 2>"$work/err"); rc=$?
+    [ $rc -eq 74 ] || fail "exit $rc, want 74: $(cat "$work/err")"
+    grep -q "error: write error" "$work/err" || fail "message: $(cat "$work/err")"
+    [ ! -e "$work/out" ] || fail "a result folder was left behind"
+    [ -z "$(ls -A "$work")" ] || [ "$(ls -A "$work")" = err ] || fail "staging left behind: $(ls -A "$work")"
+    ;;
+  internal_error_exits_70)
+    XQUAD_TEST_INTERNAL_ERROR=1 "$xquad" run --out "$work/out" -q 2>"$work/err"; rc=$?
+    [ $rc -eq 70 ] || fail "exit $rc, want 70"
+    grep -q "This is a bug in xquad" "$work/err" || fail "message: $(cat "$work/err")"
+    [ ! -e "$work/out" ] || fail "a result folder was left behind"
+    ;;
+  missing_ffmpeg_exits_74)
+    "$xquad" run --set duration_s=0.2 --out "$work/run" -q || fail "run failed"
+    PATH=/nonexistent "$xquad" render "$work/run" --fps 5 --width 64 --height 48 2>"$work/err"; rc=$?
+    [ $rc -eq 74 ] || fail "exit $rc, want 74: $(cat "$work/err")"
+    [ ! -e "$work/run/video.mp4" ] || fail "a video was left behind"
+    ;;
   diverged_exits_3)
     "$xquad" run --set controller.roll.kd=-1 --out "$work/out" 2>"$work/err"; rc=$?
     [ $rc -eq 3 ] || fail "exit $rc, want 3"

@@ -4,7 +4,11 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
+#include <stdexcept>
+#include <filesystem>
+#include <new>
 
 #include "bench/bench.h"
 #include "cli/paper_command.h"
@@ -161,6 +165,8 @@ int main(int argc, char** argv) {
   }
 
   try {
+    // Test-only: proves that an internal error is told apart from bad input (exit 70, nothing written).
+    if (std::getenv("XQUAD_TEST_INTERNAL_ERROR") != nullptr) throw std::logic_error("XQUAD_TEST_INTERNAL_ERROR is set");
     for (const std::string& p : plugins) LoadPlugin(p, "--plugin");
     if (run_cmd->parsed()) {
       std::string run_dir;
@@ -183,9 +189,21 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;
-  } catch (const std::exception& e) {
+  } catch (const EnvironmentError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
-    return kExitBadInput;
+    return kExitEnvironment;
+  } catch (const std::filesystem::filesystem_error& e) {  // the file system refused, whatever the command
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitEnvironment;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "error: out of memory\n");
+    return kExitEnvironment;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr,
+                 "error: internal error: %s\nThis is a bug in xquad %s: please report it with the command line and "
+                 "the scenario.\n",
+                 e.what(), kVersion);
+    return kExitInternal;
   }
   return kExitOk;
 }

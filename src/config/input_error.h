@@ -10,4 +10,11 @@ class InputError : public std::runtime_error {
   explicit InputError(const std::string& message) : std::runtime_error(message) {}
 };
 
+/// The environment failed us, not the user: a file that cannot be written, a full disk, a missing program
+/// (ffmpeg). main prints it and exits 74 (EX_IOERR).
+class EnvironmentError : public std::runtime_error {
+ public:
+  explicit EnvironmentError(const std::string& message) : std::runtime_error(message) {}
+};
+
 }  // namespace xquad

@@ -6,6 +6,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "config/input_error.h"
+
 namespace xquad {
 namespace {
 
@@ -23,7 +25,7 @@ std::string FormatShortest(double v) {
 
 CsvWriter::CsvWriter(const std::string& path) : buffer_(kBufferBytes) {
   file_ = std::fopen(path.c_str(), "wb");
-  if (file_ == nullptr) throw std::runtime_error(fmt::format("cannot write {}: {}", path, std::strerror(errno)));
+  if (file_ == nullptr) throw EnvironmentError(fmt::format("cannot write {}: {}", path, std::strerror(errno)));
 }
 
 void CsvWriter::Begin(const std::vector<std::string>& columns) {
@@ -52,7 +54,7 @@ void CsvWriter::Write(const LogRow& row) {
 
 void CsvWriter::Flush() {
   if (used_ > 0 && std::fwrite(buffer_.data(), 1, used_, file_) != used_) {
-    throw std::runtime_error(fmt::format("write error: {}", std::strerror(errno)));
+    throw EnvironmentError(fmt::format("write error: {}", std::strerror(errno)));
   }
   used_ = 0;
 }
@@ -62,7 +64,7 @@ void CsvWriter::Close() {
   Flush();
   const int rc = std::fclose(file_);
   file_ = nullptr;
-  if (rc != 0) throw std::runtime_error(fmt::format("write error on close: {}", std::strerror(errno)));
+  if (rc != 0) throw EnvironmentError(fmt::format("write error on close: {}", std::strerror(errno)));
 }
 
 }  // namespace xquad

@@ -28,7 +28,7 @@ OutputDir::OutputDir(const std::string& dir, const std::string& named_by) : dir_
     fs::remove_all(staging_, ec);
     fs::create_directory(staging_, ec);
   }
-  if (ec) throw InputError(fmt::format("error: {}: {}: cannot write there: {}", named_by_, dir_, ec.message()));
+  if (ec) throw EnvironmentError(fmt::format("{}: {}: cannot write there: {}", named_by_, dir_, ec.message()));
 }
 
 OutputDir::~OutputDir() {
@@ -39,13 +39,17 @@ OutputDir::~OutputDir() {
 std::string OutputDir::Staged(const std::string& file_name) const { return (fs::path(staging_) / file_name).string(); }
 
 void OutputDir::Commit() {
-  fs::create_directories(dir_);
-  for (const fs::directory_entry& e : fs::directory_iterator(staging_)) {
-    const fs::path target = fs::path(dir_) / e.path().filename();
-    if (fs::is_directory(target)) fs::remove_all(target);
-    fs::rename(e.path(), target);
+  try {
+    fs::create_directories(dir_);
+    for (const fs::directory_entry& e : fs::directory_iterator(staging_)) {
+      const fs::path target = fs::path(dir_) / e.path().filename();
+      if (fs::is_directory(target)) fs::remove_all(target);
+      fs::rename(e.path(), target);
+    }
+    fs::remove_all(staging_);
+  } catch (const fs::filesystem_error& e) {
+    throw EnvironmentError(fmt::format("{}: {}: cannot move the results into place: {}", named_by_, dir_, e.what()));
   }
-  fs::remove_all(staging_);
   committed_ = true;
 }
 

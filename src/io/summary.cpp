@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "xquad/version.h"
+#include "config/input_error.h"
 
 namespace xquad {
 nlohmann::ordered_json OrNull(const std::optional<double>& v) {
@@ -53,7 +54,7 @@ void WriteJsonFile(const std::string& path, const nlohmann::ordered_json& j) {
   std::ofstream out(path, std::ios::binary);
   out << j.dump(2) << '\n';
   out.close();
-  if (!out) throw std::runtime_error("cannot write " + path);
+  if (!out) throw EnvironmentError("cannot write " + path);
 }
 
 }  // namespace xquad

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "io/csv.h"
+#include "config/input_error.h"
 
 namespace xquad {
 
@@ -12,7 +13,7 @@ void WriteTextFile(const std::string& path, const std::string& text) {
   std::ofstream f(path, std::ios::binary);
   f << text;
   f.close();
-  if (!f) throw std::runtime_error("cannot write " + path);
+  if (!f) throw EnvironmentError("cannot write " + path);
 }
 
 std::string ReadTextFile(const std::string& path) {

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "config/input_error.h"
+
 namespace xquad {
 
 SampleStore::SampleStore(size_t block_samples) : block_(std::max<size_t>(block_samples, 1)) {}
@@ -23,11 +25,11 @@ void SampleStore::Append(double v) {
 void SampleStore::Spill() {
   if (file_ == nullptr) {
     file_ = std::tmpfile();  // removed by the system when closed, or when the process ends
-    if (file_ == nullptr) throw std::runtime_error(std::string("metrics: no temporary file: ") + std::strerror(errno));
+    if (file_ == nullptr) throw EnvironmentError(std::string("metrics: no temporary file: ") + std::strerror(errno));
     read_.resize(block_.size());
   }
   if (std::fwrite(block_.data(), sizeof(double), used_, file_) != used_) {
-    throw std::runtime_error(std::string("metrics: cannot write the temporary file: ") + std::strerror(errno));
+    throw EnvironmentError(std::string("metrics: cannot write the temporary file: ") + std::strerror(errno));
   }
   spilled_ += static_cast<long long>(used_);
   used_ = 0;
@@ -36,7 +38,7 @@ void SampleStore::Spill() {
 void SampleStore::ReadBlock(long long first, size_t count, double* out) {
   if (std::fflush(file_) != 0 || std::fseek(file_, static_cast<long>(first * static_cast<long long>(sizeof(double))), SEEK_SET) != 0 ||
       std::fread(out, sizeof(double), count, file_) != count) {
-    throw std::runtime_error(std::string("metrics: cannot read the temporary file: ") + std::strerror(errno));
+    throw EnvironmentError(std::string("metrics: cannot read the temporary file: ") + std::strerror(errno));
   }
   std::fseek(file_, 0, SEEK_END);
 }
