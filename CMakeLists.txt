@@ -53,6 +53,7 @@ target_include_directories(xquad_config PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/gener
 # model: the airframe and its rotors, attitude, allocation and mixer, the loads of a step.
 xquad_layer(model FOLDERS src/model
             SOURCES src/model/airframe.cpp src/model/attitude.cpp src/model/mixer.cpp src/model/loads.cpp
+                    src/model/aero.cpp
             PUBLIC Eigen3::Eigen PRIVATE xquad_config)
 # plant: three models of the rigid airframe behind one interface; only this layer sees Bullet.
 xquad_layer(plant FOLDERS src/plant
@@ -70,6 +71,7 @@ xquad_layer(control FOLDERS src/control
 # disturbance: the load-source interface and registry, one file per type.
 xquad_layer(disturbance FOLDERS src/disturbance
             SOURCES src/disturbance/waveform.cpp src/disturbance/point_force.cpp src/disturbance/torque.cpp
+                    src/disturbance/dryden.cpp src/disturbance/gust.cpp src/disturbance/wind.cpp
                     src/disturbance/disturbance_registry.cpp
             PUBLIC xquad_model xquad_config)
 # scenario: a whole run's config from YAML and --set, decoded through the registries.

@@ -2,6 +2,7 @@
 
 #include "disturbance/point_force.h"
 #include "disturbance/torque.h"
+#include "disturbance/wind.h"
 
 namespace xquad {
 
@@ -9,6 +10,7 @@ const std::vector<DisturbanceRow>& DisturbanceTypes() {
   static const std::vector<DisturbanceRow> rows = {
       PointForceRow(),
       TorqueRow(),
+      WindRow(),
   };
   return rows;
 }

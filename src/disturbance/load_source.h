@@ -10,6 +10,7 @@
 
 #include "model/airframe.h"
 #include "model/loads.h"
+#include "model/rotor_speeds.h"
 #include "model/state.h"
 
 namespace xquad {
@@ -20,6 +21,7 @@ struct DisturbanceInput {
   double dt_s = 0.0;
   const RigidState* state = nullptr;                   ///< the true state at t_s
   Eigen::Matrix3d R_WB = Eigen::Matrix3d::Identity();  ///< its attitude as a rotation
+  const RotorSpeeds* w_applied_radps = nullptr;        ///< the rotor speeds applied over this step [rad/s]
 };
 
 /// One entry of `disturbances:`.

@@ -40,6 +40,28 @@ struct RotorConfig {
   }
 };
 
+/// Aerodynamics of the airframe in moving air. Every coefficient defaults to 0 (no aerodynamic load), which is
+/// the paper's model: it gives none. The forces act only where a `wind` disturbance computes them.
+struct AeroConfig {
+  double air_density_kg_per_m3 = 1.225;  ///< rho, ISA sea level [kg/m³]
+  /// k_D of the linear rotor drag at each hub, F = -k_D·w_i·(v_rel)_⊥ (Faessler et al. 2018) [kg/rad]
+  double rotor_drag_kg_per_rad = 0.0;
+  double body_drag_coefficient = 0.0;                   ///< C_d of F = -½ rho C_d A |v_rel| v_rel [-]
+  double body_area_m2 = 0.0;                            ///< its reference area A [m²]
+  std::array<double, 3> center_of_pressure_m{0, 0, 0};  ///< where the body drag acts, body frame [m]
+  double hub_height_m = 0.0;  ///< rotor plane above the centre of mass, added to each hub's z [m]
+
+  template <class Self, class F>
+  static void Fields(Self& s, F&& f) {
+    f("air_density_kg_per_m3", s.air_density_kg_per_m3);
+    f("rotor_drag_kg_per_rad", s.rotor_drag_kg_per_rad);
+    f("body_drag_coefficient", s.body_drag_coefficient);
+    f("body_area_m2", s.body_area_m2);
+    f("center_of_pressure_m", s.center_of_pressure_m);
+    f("hub_height_m", s.hub_height_m);
+  }
+};
+
 /// Physical parameters of one airframe. SI units throughout.
 struct Airframe {
   double mass_kg = 1.05;                                    ///< total mass [kg]
@@ -52,6 +74,7 @@ struct Airframe {
   double tau_motor_s = 0.0;                                 ///< first-order motor lag [s]; 0 = ideal
   Layout layout = Layout::kX4;                              ///< custom when `rotors` is given
   std::vector<RotorConfig> rotors;                          ///< explicit rotors; empty = from `layout`
+  AeroConfig aero;                                          ///< drag in moving air; all 0 = none
 
   template <class Self, class F>
   static void Fields(Self& s, F&& f) {
@@ -65,6 +88,7 @@ struct Airframe {
     f("tau_motor_s", s.tau_motor_s);
     f("layout", s.layout);
     f("rotors", s.rotors);
+    f("aero", s.aero);
   }
 };
 

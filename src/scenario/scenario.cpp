@@ -206,6 +206,10 @@ void Validate(const Scenario& s, const Decoder& d) {
   non_negative(s.model.gravity_mps2, "model.gravity_mps2");
   non_negative(s.model.w_max_radps, "model.w_max_radps");
   non_negative(s.model.tau_motor_s, "model.tau_motor_s");
+  positive(s.model.aero.air_density_kg_per_m3, "model.aero.air_density_kg_per_m3");
+  non_negative(s.model.aero.rotor_drag_kg_per_rad, "model.aero.rotor_drag_kg_per_rad");
+  non_negative(s.model.aero.body_drag_coefficient, "model.aero.body_drag_coefficient");
+  non_negative(s.model.aero.body_area_m2, "model.aero.body_area_m2");
   non_negative(s.controller.rate_Hz, "controller.rate_Hz");
   if (s.controller.rate_Hz > 0.0) {
     const double period_steps = 1.0 / (s.controller.rate_Hz * s.physics.dt_s);

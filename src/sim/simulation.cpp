@@ -126,7 +126,7 @@ RunResult Simulate(const Scenario& s, LogSink* sink, const std::atomic<int>* sto
     }
     // Actuate, then disturb: the loads of this step, and the torque they make about the centre of mass.
     actuators.Apply(u.w_radps, &input.w_radps);
-    disturbances.Apply({t, dt, &x, R_WB}, &input.loads, v + col.disturbance);
+    disturbances.Apply({t, dt, &x, R_WB, &input.w_radps}, &input.loads, v + col.disturbance);
     const Eigen::Vector3d tau_dist_B = LoadTorque_B(input.loads, R_WB);
 
     // Record: true errors for the metrics, the row for the log.
