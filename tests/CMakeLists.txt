@@ -32,6 +32,9 @@ set(XQUAD_TESTS
   render_test
   layout_test
   floquet_test
+  dryden_test
+  gust_test
+  wind_test
 )
 foreach(t ${XQUAD_TESTS})
   add_executable(${t} ${t}.cpp)
@@ -78,7 +81,7 @@ add_test(NAME cli.bench_json
 add_test(NAME cli.validate_sine
   COMMAND xquad validate ${PROJECT_SOURCE_DIR}/scenarios/paper/sine.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/validate_sine -q)
 # CLI behaviour: exit codes, nothing written on bad input, determinism, signals (tests/cli_smoke.sh).
-foreach(check bad_input_writes_nothing failed_run_keeps_previous_results same_bytes_twice diverged_exits_3
+foreach(check bad_input_writes_nothing bad_wind_writes_nothing failed_run_keeps_previous_results same_bytes_twice diverged_exits_3
               interrupt_exits_130 terminate_exits_143
               validate_exits_1_when_out_of_tolerance validate_bad_input_exits_2_writes_nothing plant_flag_wins_over_set
               run_render_writes_video_and_frames)

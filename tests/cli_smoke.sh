@@ -2,6 +2,7 @@
 # CLI behaviour tests of the xquad binary: cli_smoke.sh CHECK XQUAD WORKDIR
 set -u
 check=$1 xquad=$2 work=$3
+SCENARIOS="$(cd "$(dirname "$0")/../scenarios" && pwd)"
 rm -rf "$work" && mkdir -p "$work"
 fail() { echo "FAIL ($check): $*" >&2; exit 1; }
 
@@ -10,6 +11,13 @@ case "$check" in
     "$xquad" run --set controller.rol.kp=1 --out "$work/out" 2>"$work/err"; rc=$?
     [ $rc -eq 2 ] || fail "exit $rc, want 2"
     grep -q "^error: --set: controller.rol: unknown key (did you mean 'roll'?)" "$work/err" || fail "message: $(cat "$work/err")"
+    [ ! -e "$work/out" ] || fail "bad input created the result folder"
+    ;;
+  bad_wind_writes_nothing)
+    "$xquad" run "$SCENARIOS/wind/dryden_light.yaml" --set disturbances.0.turbulence.altitude_m=400 --out "$work/out" \
+      2>"$work/err"; rc=$?
+    [ $rc -eq 2 ] || fail "exit $rc, want 2"
+    grep -q "disturbances.0.turbulence.altitude_m: must lie in" "$work/err" || fail "message: $(cat "$work/err")"
     [ ! -e "$work/out" ] || fail "bad input created the result folder"
     ;;
   failed_run_keeps_previous_results)
