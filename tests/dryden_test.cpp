@@ -176,6 +176,16 @@ TEST(Dryden, SigmaDoesNotDependOnDt) {
   }
 }
 
+TEST(Dryden, SigmaHoldsWhenDtExceedsTheCorrelationTime) {
+  // L/V = 5 ms against dt = 10 ms (the other branch of the noise covariance's closed form): 2^16 samples,
+  // 655 s, 5 sd = 1.0%.
+  const DrydenScales s{{1.0, 1.0, 1.0}, {0.05, 0.05, 0.05}};
+  const size_t n = size_t{1} << 16;
+  const double tol = 5.0 * RmsRelativeSd(0.005, n * 0.01);
+  const std::vector<Eigen::Vector3d> y = Sample(s, 10.0, 0.01, n, 9);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(Rms(y, c), 1.0, tol) << "component " << c;
+}
+
 TEST(Dryden, LongCorrelationTimesAtSmallDtStayFinite) {
   // Hover's floor (V = 1 m/s) at 300 m: T_u = 1200 s against dt = 0.25 ms, dt/T ~ 2e-7: the noise covariance's
   // dt³ entry must not cancel to zero or below.

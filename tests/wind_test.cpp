@@ -61,6 +61,19 @@ TEST(Aero, SteadyWindOnAStillBodyGivesTheDragFormulas) {
   for (int i = 0; i < 4; ++i) EXPECT_EQ(loads.force[static_cast<size_t>(i)].p_B.z(), 0.02);  // at hub height
 }
 
+TEST(Aero, WindAlongXPitchesPositive) {
+  const AeroConfig a = Aero();
+  const RotorSpeeds w(4, 900.0);
+  Loads loads;
+  const AeroWrench got =
+      AddAeroLoads(a, Rotors(Airframe{}), RigidState{}, Eigen::Matrix3d::Identity(), w, {3.0, 0.0, 0.0}, &loads);
+  // Each hub at (x_i, y_i, h) carries F = (k_D w 3, 0, 0): r × F = (0, h F, −y_i F); the z-parts cancel.
+  const double want = 4.0 * a.hub_height_m * a.rotor_drag_kg_per_rad * 900.0 * 3.0;
+  EXPECT_NEAR(got.tau_B.y(), want, 1e-14 * want);
+  EXPECT_NEAR(got.tau_B.x(), 0.0, 1e-15);
+  EXPECT_NEAR(got.tau_B.z(), 0.0, 1e-15);
+}
+
 TEST(Aero, SpinningBodyFeelsHubVelocityAsYawDamping) {
   const AeroConfig a = Aero();
   const Airframe frame;
