@@ -8,6 +8,9 @@
 #include <array>
 #include <memory>
 #include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "disturbance/disturbance_registry.h"
 #include "disturbance/dryden.h"
