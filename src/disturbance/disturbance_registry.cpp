@@ -2,6 +2,7 @@
 
 #include "disturbance/point_force.h"
 #include "disturbance/torque.h"
+#include "disturbance/wind.h"
 
 namespace xquad {
 
@@ -12,6 +13,7 @@ std::vector<DisturbanceRow>& Rows() {
   static std::vector<DisturbanceRow> rows = {
       PointForceRow(),
       TorqueRow(),
+      WindRow(),
   };
   return rows;
 }
