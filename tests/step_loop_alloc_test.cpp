@@ -2,11 +2,11 @@
 // global operator new, and Bullet's own allocator hook, to count allocations: a run of 2N steps must
 // allocate exactly as often as a run of N steps, so nothing allocates per step — set-up may.
 
-// This file replaces the global operator new with malloc on purpose, so GCC's new/free pairing check does not apply.
+// This file replaces the global operator new with malloc on purpose, so GCC's new/free pairing check does not
+// apply.
 #pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 
 #include <LinearMath/btAlignedAllocator.h>
-#include <malloc.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -20,33 +20,30 @@
 
 namespace {
 std::atomic<long long> g_allocations{0};
-std::atomic<long long> g_live_bytes{0}, g_peak_bytes{0};  // through operator new, by malloc_usable_size
-
-void Freed(void* p) {
-  if (p != nullptr) g_live_bytes.fetch_sub(static_cast<long long>(malloc_usable_size(p)));
-}
+// Live and peak bytes requested through operator new; each block carries its size in a 16-byte header (the
+// requested size, not malloc's chunk size, which depends on the free lists and would make the peak flaky).
+std::atomic<long long> g_live_bytes{0}, g_peak_bytes{0};
+constexpr std::size_t kHeader = 16;
 }  // namespace
 
 void* operator new(std::size_t n) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) {
-    const long long live = g_live_bytes.fetch_add(static_cast<long long>(malloc_usable_size(p))) +
-                           static_cast<long long>(malloc_usable_size(p));
-    long long peak = g_peak_bytes.load();
-    while (live > peak && !g_peak_bytes.compare_exchange_weak(peak, live)) {
-    }
-    return p;
+  void* raw = std::malloc(n + kHeader);
+  if (raw == nullptr) throw std::bad_alloc();
+  *static_cast<std::size_t*>(raw) = n;
+  const long long live = g_live_bytes.fetch_add(static_cast<long long>(n)) + static_cast<long long>(n);
+  long long peak = g_peak_bytes.load();
+  while (live > peak && !g_peak_bytes.compare_exchange_weak(peak, live)) {
   }
-  throw std::bad_alloc();
+  return static_cast<char*>(raw) + kHeader;
 }
 void operator delete(void* p) noexcept {
-  Freed(p);
-  std::free(p);
+  if (p == nullptr) return;
+  void* raw = static_cast<char*>(p) - kHeader;
+  g_live_bytes.fetch_sub(static_cast<long long>(*static_cast<std::size_t*>(raw)));
+  std::free(raw);
 }
-void operator delete(void* p, std::size_t) noexcept {
-  Freed(p);
-  std::free(p);
-}
+void operator delete(void* p, std::size_t) noexcept { operator delete(p); }
 
 namespace {
 void* CountingMalloc(size_t n) {
