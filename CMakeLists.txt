@@ -65,7 +65,8 @@ xquad_layer(control FOLDERS src/control
             SOURCES src/control/pd.cpp src/control/afc.cpp src/control/reference.cpp
                     src/control/controller_registry.cpp src/control/pd_controller.cpp
                     src/control/pd_afc_controller.cpp src/control/paper_afc_controller.cpp
-                    src/control/torque_afc_controller.cpp
+                    src/control/torque_afc_controller.cpp src/control/indi_controller.cpp
+                    src/control/pid_controller.cpp src/control/position_controller.cpp
             PUBLIC xquad_model xquad_config)
 # disturbance: the load-source interface and registry, one file per type.
 xquad_layer(disturbance FOLDERS src/disturbance
@@ -80,7 +81,7 @@ target_compile_definitions(xquad_scenario PRIVATE XQUAD_MODELS_DIR="${CMAKE_CURR
 xquad_layer(metrics FOLDERS src/metrics SOURCES src/metrics/metrics.cpp)
 # sim: the step loop as a pipeline (sense, control, actuate, disturb, step, check, record); runs in parallel.
 xquad_layer(sim FOLDERS src/sim
-            SOURCES src/sim/sense.cpp src/sim/actuate.cpp src/sim/disturb.cpp src/sim/check.cpp src/sim/record.cpp
+            SOURCES src/sim/sense.cpp src/sim/actuate.cpp src/sim/delay.cpp src/sim/disturb.cpp src/sim/check.cpp src/sim/record.cpp
                     src/sim/simulation.cpp src/sim/parallel_for.cpp
             PUBLIC xquad_scenario xquad_metrics PRIVATE xquad_config Threads::Threads)
 # io: result files (CSV, JSON, folders swapped in whole), progress, gnuplot.

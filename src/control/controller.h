@@ -25,6 +25,8 @@ struct Measurement {
 struct Reference {
   Euler attitude;                      ///< [rad]
   Eigen::Vector3d p_W{0.0, 0.0, 0.0};  ///< [m]
+  /// Collective thrust an outer loop commands [N]; 0 = the controller's own (the weight, or the altitude hold).
+  double thrust_N = 0.0;
 };
 
 /// Everything a controller may read at one update.

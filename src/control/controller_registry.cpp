@@ -2,15 +2,17 @@
 
 #include <algorithm>
 
+#include "control/indi_controller.h"
 #include "control/pd_afc_controller.h"
 #include "control/pd_controller.h"
+#include "control/pid_controller.h"
+#include "control/position_controller.h"
 
 namespace xquad {
 
 const std::vector<ControllerRow>& ControllerTypes() {
   static const std::vector<ControllerRow> rows = {
-      PdControllerRow(),
-      PdAfcControllerRow(),
+      PdControllerRow(), PdAfcControllerRow(), IndiControllerRow(), PidControllerRow(), PositionControllerRow(),
   };
   return rows;
 }
@@ -22,9 +24,9 @@ const ControllerRow* FindControllerType(const std::string& type) {
   return nullptr;
 }
 
-std::shared_ptr<const ControllerParams> DecodeController(const Decoder& d, const YAML::Node& n,
-                                                         const std::string& path, const ControllerRow& row,
-                                                         const Airframe& a, const std::vector<std::string>& skip) {
+std::shared_ptr<const ControllerParams> DecodeController(const Decoder& d, const YAML::Node& n, const std::string& path,
+                                                         const ControllerRow& row, const Airframe& a,
+                                                         const std::vector<std::string>& skip) {
   Decoder lenient = d;
   lenient.SetTolerated([&](const std::string& key_path) -> std::optional<std::string> {
     const std::string rel = key_path.substr(path.size() + 1);  // below `controller.`

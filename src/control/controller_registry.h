@@ -29,6 +29,8 @@ class ControllerParams {
   virtual Json ToJson() const = 0;
   /// A new controller.
   virtual std::unique_ptr<Controller> Make(const ControllerContext& c) const = 0;
+  /// Whether it needs physics.translation: free (it controls position).
+  virtual bool needs_free_translation() const { return false; }
 };
 
 /// One registered controller type.
@@ -51,8 +53,8 @@ const ControllerRow* FindControllerType(const std::string& type);
 /// Decodes a `controller` map with `row`: keys that only other rows know are accepted with a warning (so a
 /// resolved scenario of any type loads back), keys in `skip` (those the caller decodes itself: type, rate_Hz)
 /// silently; any other unknown key is an error.
-std::shared_ptr<const ControllerParams> DecodeController(const Decoder& d, const YAML::Node& n,
-                                                         const std::string& path, const ControllerRow& row,
-                                                         const Airframe& a, const std::vector<std::string>& skip);
+std::shared_ptr<const ControllerParams> DecodeController(const Decoder& d, const YAML::Node& n, const std::string& path,
+                                                         const ControllerRow& row, const Airframe& a,
+                                                         const std::vector<std::string>& skip);
 
 }  // namespace xquad

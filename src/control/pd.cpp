@@ -22,6 +22,7 @@ Wrench PdWrench(const PdGains& g, const Airframe& a, bool altitude_hold, const M
 
 double CollectiveThrustN(const PdGains& g, double mass_kg, double gravity_mps2, bool altitude_hold,
                          const Measurement& m, const Reference& r) {
+  if (r.thrust_N > 0.0) return r.thrust_N;  // an outer loop's command (the position controller)
   const double weight_N = mass_kg * gravity_mps2;
   if (!altitude_hold) return weight_N;
   const double f = weight_N + g.altitude.kp * (r.p_W.z() - m.p_WB_W.z()) - g.altitude.kd * m.v_WB_W.z();

@@ -46,8 +46,8 @@ inline constexpr double kMinTiltCos = 0.5;
 /// The wrench PD asks the mixer for: PdTorque and CollectiveThrustN of the controller's airframe model.
 Wrench PdWrench(const PdGains& g, const Airframe& a, bool altitude_hold, const Measurement& m, const Reference& r);
 
-/// Collective thrust: m g when translation is locked; with free translation, the altitude hold
-/// (m g + kp (z_ref - z) - kd ż) / max(cos roll cos pitch, kMinTiltCos).
+/// Collective thrust: r.thrust_N when an outer loop sets it (> 0); else m g when translation is locked; with free
+/// translation, the altitude hold (m g + kp (z_ref - z) - kd ż) / max(cos roll cos pitch, kMinTiltCos).
 double CollectiveThrustN(const PdGains& g, double mass_kg, double gravity_mps2, bool altitude_hold,
                          const Measurement& m, const Reference& r);
 

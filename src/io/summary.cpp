@@ -15,24 +15,37 @@ nlohmann::ordered_json AxisMetricsJson(const AxisMetrics& m) {
           {"rms_error_rad", m.rms_error_rad},
           {"settling_time_s", OrNull(m.settling_time_s)},
           {"settling_to_final_s", OrNull(m.settling_to_final_s)},
-          {"steady_state_error_rad", OrNull(m.steady_state_error_rad)}};
+          {"steady_state_error_rad", OrNull(m.steady_state_error_rad)},
+          {"iae_rad_s", m.iae_rad_s},
+          {"itae_rad_s2", m.itae_rad_s2}};
 }
 
 nlohmann::ordered_json SummaryJson(const Scenario& s, const RunResult& r) {
   nlohmann::ordered_json j;
   j["status"] = RunStatusName(r.status);
   if (!r.message.empty()) j["message"] = r.message;
-  j["metrics"] = {{"roll", AxisMetricsJson(r.roll)},
-                  {"pitch", AxisMetricsJson(r.pitch)},
-                  {"yaw", AxisMetricsJson(r.yaw)},
-                  {"rotor_rms_deviation_radps", r.rotor_rms_deviation_radps},
-                  {"hover_speed_radps", r.hover_speed_radps},
-                  {"saturated_steps", r.saturated_steps}};
+  j["metrics"] = {
+      {"roll", AxisMetricsJson(r.roll)},
+      {"pitch", AxisMetricsJson(r.pitch)},
+      {"yaw", AxisMetricsJson(r.yaw)},
+      {"rotor_rms_deviation_radps", r.rotor_rms_deviation_radps},
+      {"hover_speed_radps", r.hover_speed_radps},
+      {"saturated_steps", r.saturated_steps},
+      {"time_saturated_s", r.time_saturated_s},
+      {"control_effort",
+       {{"tau_rms_x_Nm", r.tau_rms_Nm[0]}, {"tau_rms_y_Nm", r.tau_rms_Nm[1]}, {"tau_rms_z_Nm", r.tau_rms_Nm[2]}}}};
+  if (r.position_max_error_m) {
+    j["metrics"]["position"] = {{"max_error_m", *r.position_max_error_m},
+                                {"rms_error_m", OrNull(r.position_rms_error_m)}};
+  }
   if (r.tau_est_rms_error_x_Nm) {
     j["metrics"]["afc"] = {{"tau_est_rms_error_x_Nm", *r.tau_est_rms_error_x_Nm},
                            {"tau_est_rms_error_y_Nm", OrNull(r.tau_est_rms_error_y_Nm)}};
   }
   j["steps"] = r.steps;
+  // The command delay as simulated: controller.delay_s rounded to whole physics steps.
+  j["controller_delay_steps"] = r.delay_steps;
+  j["controller_delay_s"] = static_cast<double>(r.delay_steps) * s.physics.dt_s;
   j["wall_time_s"] = r.wall_time_s;
   j["version"] = kVersion;
   j["model_file"] = s.model_file;  // where `model` was read from ("" when inline); the scenario holds its values

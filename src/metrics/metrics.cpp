@@ -34,7 +34,8 @@ void SampleStore::Spill() {
 }
 
 void SampleStore::ReadBlock(long long first, size_t count, double* out) {
-  if (std::fflush(file_) != 0 || std::fseek(file_, static_cast<long>(first * static_cast<long long>(sizeof(double))), SEEK_SET) != 0 ||
+  if (std::fflush(file_) != 0 ||
+      std::fseek(file_, static_cast<long>(first * static_cast<long long>(sizeof(double))), SEEK_SET) != 0 ||
       std::fread(out, sizeof(double), count, file_) != count) {
     throw std::runtime_error(std::string("metrics: cannot read the temporary file: ") + std::strerror(errno));
   }
@@ -51,6 +52,8 @@ AxisMetricsAccumulator::AxisMetricsAccumulator(double dt_s, double band_rad, siz
 void AxisMetricsAccumulator::Add(double e) {
   max_abs_ = std::max(max_abs_, std::abs(e));
   sum_sq_ += e * e;
+  sum_abs_ += std::abs(e);
+  sum_k_abs_ += static_cast<double>(n_) * std::abs(e);
   if (std::abs(e) > band_rad_) last_outside_band_ = n_;
   ring_[static_cast<size_t>(n_ % static_cast<long long>(ring_.size()))] = e;
   samples_.Append(e);
@@ -62,6 +65,8 @@ AxisMetrics AxisMetricsAccumulator::Finish() {
   if (n_ == 0) return m;
   m.max_abs_error_rad = max_abs_;
   m.rms_error_rad = std::sqrt(sum_sq_ / static_cast<double>(n_));
+  m.iae_rad_s = sum_abs_ * dt_s_;
+  m.itae_rad_s2 = sum_k_abs_ * dt_s_ * dt_s_;
   // First time after which |e| <= band holds to the end; null if the last sample is outside.
   if (last_outside_band_ == n_ - 1) {
     m.settling_time_s = std::nullopt;

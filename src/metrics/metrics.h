@@ -17,6 +17,8 @@ struct AxisMetrics {
   std::optional<double> settling_time_s;         ///< first t after which |e| <= band for the rest of the run
   std::optional<double> settling_to_final_s;     ///< likewise for |e - e_final| <= 2% of max |e|
   std::optional<double> steady_state_error_rad;  ///< signed mean of e over the last second (last 10% if shorter)
+  double iae_rad_s = 0.0;                        ///< integral of |e| dt, rectangle rule over the samples [rad s]
+  double itae_rad_s2 = 0.0;                      ///< integral of t·|e| dt, likewise, t = k dt [rad s²]
 };
 
 /// Every sample of a run, in order: in memory up to a fixed block, then also in an anonymous temporary file.
@@ -60,6 +62,8 @@ class AxisMetricsAccumulator {
   long long n_ = 0;
   double max_abs_ = 0.0;
   double sum_sq_ = 0.0;
+  double sum_abs_ = 0.0;              // Σ |e|
+  double sum_k_abs_ = 0.0;            // Σ k·|e|
   long long last_outside_band_ = -1;  // index of the last |e| > band
   std::vector<double> ring_;          // the last second of samples (at least), oldest overwritten
   SampleStore samples_;

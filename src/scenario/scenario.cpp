@@ -2,14 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <limits>
 #include <type_traits>
-
-#include <Eigen/LU>
 
 #include "config/decode.h"
 #include "config/input_error.h"
@@ -114,14 +113,41 @@ ControllerSpec DecodeControllerSection(const Decoder& d, const YamlTree& tree, c
   if (!node.IsMap()) d.Fail("controller", "expected a map of keys");
   if (node["type"]) d.Decode(node["type"], "controller.type", c.type);
   if (node["rate_Hz"]) d.Decode(node["rate_Hz"], "controller.rate_Hz", c.rate_Hz);
+  if (node["delay_s"]) d.Decode(node["delay_s"], "controller.delay_s", c.delay_s);
   const ControllerRow* row = FindControllerType(c.type);
   if (row == nullptr) {
     std::vector<std::string> names;
     for (const ControllerRow& r : ControllerTypes()) names.emplace_back(r.type);
-    d.Fail("controller.type", fmt::format("unknown controller type '{}' (registered: {})", c.type, fmt::join(names, ", ")));
+    d.Fail("controller.type",
+           fmt::format("unknown controller type '{}' (registered: {})", c.type, fmt::join(names, ", ")));
   }
-  c.params = DecodeController(d, node, "controller", *row, a, {"type", "rate_Hz"});
+  c.params = DecodeController(d, node, "controller", *row, a, {"type", "rate_Hz", "delay_s"});
   return c;
+}
+
+// `plant_scale`: mass a number, inertia a number (all three axes) or a list [x, y, z].
+PlantScale DecodePlantScale(const Decoder& d, const YamlTree& tree) {
+  PlantScale p;
+  const YAML::Node n = tree.Find("plant_scale");
+  if (!n || n.IsNull()) return p;
+  d.CheckKeys(n, "plant_scale", {"mass", "inertia"});
+  if (n["mass"]) d.Decode(n["mass"], "plant_scale.mass", p.mass);
+  if (const YAML::Node i = n["inertia"]) {
+    if (i.IsScalar()) {
+      double v = 1.0;
+      d.Decode(i, "plant_scale.inertia", v);
+      p.inertia = {v, v, v};
+    } else {
+      d.Decode(i, "plant_scale.inertia", p.inertia);
+    }
+  }
+  // A factor of 0 or less is no airframe; beyond 100 is a typo rather than an uncertainty.
+  auto in_range = [](double v) { return v > 0.0 && v <= 100.0; };
+  if (!in_range(p.mass)) d.Fail("plant_scale.mass", fmt::format("must lie in (0, 100] (got {})", p.mass));
+  for (double v : p.inertia) {
+    if (!in_range(v)) d.Fail("plant_scale.inertia", fmt::format("each factor must lie in (0, 100] (got {})", v));
+  }
+  return p;
 }
 
 // One entry of `disturbances:` (its `type` picks the registry row).
@@ -164,13 +190,16 @@ void DecodeDisturbances(const Decoder& d, const YamlTree& tree, Scenario* s) {
     s->disturbance_shorthand = false;
     if (list.IsNull()) return;
     if (!list.IsSequence()) d.Fail("disturbances", "expected a list of entries, each with a `type`");
-    if (list.size() > kMaxDisturbances) d.Fail("disturbances", fmt::format("{} entries; at most {}", list.size(), kMaxDisturbances));
-    for (size_t i = 0; i < list.size(); ++i) s->disturbances.push_back(DecodeDisturbanceEntry(d, list[i], fmt::format("disturbances.{}", i)));
+    if (list.size() > kMaxDisturbances)
+      d.Fail("disturbances", fmt::format("{} entries; at most {}", list.size(), kMaxDisturbances));
+    for (size_t i = 0; i < list.size(); ++i)
+      s->disturbances.push_back(DecodeDisturbanceEntry(d, list[i], fmt::format("disturbances.{}", i)));
     return;
   }
   s->disturbance_shorthand = true;
   const YAML::Node none(YAML::NodeType::Map);
-  s->disturbances.push_back({"point_force", MakePointForceParams(DecodePointForce(d, one ? one : none, "disturbance"))});
+  s->disturbances.push_back(
+      {"point_force", MakePointForceParams(DecodePointForce(d, one ? one : none, "disturbance"))});
 }
 
 void Validate(const Scenario& s, const Decoder& d) {
@@ -215,6 +244,16 @@ void Validate(const Scenario& s, const Decoder& d) {
                                                1.0 / s.physics.dt_s, period_steps));
     }
   }
+  non_negative(s.controller.delay_s, "controller.delay_s");
+  // The ring buffer holds one command per step of delay: a million steps (72 MB at 8 rotors) is the most.
+  if (s.controller.delay_s / s.physics.dt_s > 1e6) {
+    d.Fail("controller.delay_s",
+           fmt::format("{} physics steps of delay; at most 1e6", s.controller.delay_s / s.physics.dt_s));
+  }
+  if (s.controller.params->needs_free_translation() && s.physics.translation != Translation::kFree) {
+    d.Fail("controller.type",
+           fmt::format("{} controls position: it needs physics.translation: free", s.controller.type));
+  }
   non_negative(s.sensors.gyro_noise_radps, "sensors.gyro_noise_radps");
   if (std::abs(s.initial.pitch_rad) >= M_PI / 2) d.Fail("initial.pitch_rad", "must lie in (-pi/2, pi/2)");
   if (s.output.log_every < 1) d.Fail("output.log_every", fmt::format("must be >= 1 (got {})", s.output.log_every));
@@ -250,7 +289,9 @@ Scenario LoadScenario(const std::string& path, const std::vector<Override>& over
   Decoder decoder(tree, &s.warnings);
   // The sections decoded by registries are decoded after the rest, with the airframe known.
   decoder.SetTolerated([](const std::string& key) -> std::optional<std::string> {
-    if (key == "controller" || key == "disturbance" || key == "disturbances") return std::string();
+    if (key == "controller" || key == "disturbance" || key == "disturbances" || key == "plant_scale") {
+      return std::string();
+    }
     return std::nullopt;
   });
   decoder.Decode(tree.root(), "", s);
@@ -264,6 +305,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<Override>& over
   }
   s.model_file = model_file;
   s.controller = DecodeControllerSection(strict, tree, s.model);
+  s.plant_scale = DecodePlantScale(strict, tree);
   DecodeDisturbances(strict, tree, &s);
   Validate(s, strict);
   return s;
@@ -276,7 +318,8 @@ nlohmann::ordered_json ScenarioToJson(const Scenario& s) {
   for (auto& [key, value] : fields.items()) {
     out[key] = value;
     if (key != "model") continue;
-    Json c = {{"type", s.controller.type}, {"rate_Hz", s.controller.rate_Hz}};
+    out["plant_scale"] = {{"mass", s.plant_scale.mass}, {"inertia", s.plant_scale.inertia}};
+    Json c = {{"type", s.controller.type}, {"rate_Hz", s.controller.rate_Hz}, {"delay_s", s.controller.delay_s}};
     if (s.controller.params) c.update(s.controller.params->ToJson());
     out["controller"] = c;
     if (s.disturbance_shorthand && s.disturbances.size() == 1 && s.disturbances[0].type == "point_force") {
@@ -304,6 +347,15 @@ std::unique_ptr<Controller> MakeController(const Scenario& s) {
 
 long long ControlPeriodSteps(const Scenario& s) {
   return s.controller.rate_Hz > 0.0 ? std::max(1LL, std::llround(1.0 / (s.controller.rate_Hz * s.physics.dt_s))) : 1;
+}
+
+long long DelaySteps(const Scenario& s) { return std::llround(s.controller.delay_s / s.physics.dt_s); }
+
+Airframe PlantAirframe(const Scenario& s) {
+  Airframe a = s.model;
+  a.mass_kg *= s.plant_scale.mass;
+  for (size_t i = 0; i < 3; ++i) a.inertia_kgm2[i] *= s.plant_scale.inertia[i];
+  return a;
 }
 
 long long StepCount(const Scenario& s) { return std::llround(s.duration_s / s.physics.dt_s); }

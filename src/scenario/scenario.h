@@ -3,12 +3,11 @@
 // Decoded from YAML with every key checked; written back out, resolved, with every result.
 
 #include <cstdint>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <memory>
 
 #include "control/controller_registry.h"
 #include "control/reference.h"
@@ -80,7 +79,14 @@ struct MetricsConfig {
 struct ControllerSpec {
   std::string type = "pd";
   double rate_Hz = 0.0;  ///< control rate [Hz]; 0 = every physics step; lower holds the output between updates
+  double delay_s = 0.0;  ///< transport delay of the rotor commands [s], rounded to whole physics steps
   std::shared_ptr<const ControllerParams> params;  ///< the row's config; set by LoadScenario
+};
+
+/// `plant_scale`: factors on the simulated airframe only; the controller keeps the unscaled `model`.
+struct PlantScale {
+  double mass = 1.0;                             ///< on model.mass_kg [-]
+  std::array<double, 3> inertia{1.0, 1.0, 1.0};  ///< on model.inertia_kgm2, per axis (a scalar sets all three) [-]
 };
 
 /// One entry of `disturbances:`: its type (a row of the disturbance registry) and decoded config.
@@ -96,6 +102,7 @@ struct Scenario {
   PhysicsConfig physics;
   Airframe model;
   ControllerSpec controller;                  ///< decoded by the registry (not in Fields)
+  PlantScale plant_scale;                     ///< decoded on its own (a scalar or a list; not in Fields)
   std::vector<DisturbanceSpec> disturbances;  ///< decoded by the registry (not in Fields)
   ReferenceConfig reference;
   SensorsConfig sensors;
@@ -103,7 +110,7 @@ struct Scenario {
   OutputConfig output;
   MetricsConfig metrics;
 
-  std::string model_file;  ///< where `model` was read from; empty when inline (not a key)
+  std::string model_file;             ///< where `model` was read from; empty when inline (not a key)
   bool disturbance_shorthand = true;  ///< given as the single `disturbance:` map (written back the same way)
   std::vector<std::string> warnings;  ///< keys accepted but not used, for the command to print (not a key)
 
@@ -147,6 +154,12 @@ nlohmann::ordered_json ScenarioToJson(const Scenario& s);
 
 /// Physics steps between control updates: 1, or round(1 / (rate_Hz dt_s)) when controller.rate_Hz is set.
 long long ControlPeriodSteps(const Scenario& s);
+
+/// Physics steps of the command delay: round(controller.delay_s / dt_s).
+long long DelaySteps(const Scenario& s);
+
+/// The airframe the plant simulates: `model` with plant_scale applied (the controller's stays `model`).
+Airframe PlantAirframe(const Scenario& s);
 
 /// Number of physics steps of the run: round(duration_s / dt_s).
 long long StepCount(const Scenario& s);

@@ -17,7 +17,7 @@ std::string Numbered(const std::string& name, int index) {
 Disturbances::Disturbances(const Scenario& s) {
   for (size_t i = 0; i < s.disturbances.size(); ++i) {
     DisturbanceContext c;
-    c.airframe = s.model;
+    c.airframe = PlantAirframe(s);  // the simulated airframe (plant_scale applied)
     c.dt_s = s.physics.dt_s;
     c.index = static_cast<int>(i);
     c.seed = DisturbanceSeed(s.seed, c.index);

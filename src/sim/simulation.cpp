@@ -10,6 +10,7 @@
 #include "plant/plant.h"
 #include "sim/actuate.h"
 #include "sim/check.h"
+#include "sim/delay.h"
 #include "sim/disturb.h"
 #include "sim/sense.h"
 
@@ -75,17 +76,19 @@ RunResult Simulate(const Scenario& s, LogSink* sink, const std::atomic<int>* sto
   const double dt = s.physics.dt_s;
   const long long n_steps = StepCount(s);
   const int rotor_count = RotorCount(s.model);
-  const std::unique_ptr<Plant> plant = MakePlant(s.physics.plant, s.model, s.physics.translation);
+  // The plant flies the scaled airframe; the controller's model of it is s.model (see MakeController).
+  const Airframe plant_model = PlantAirframe(s);
+  const std::unique_ptr<Plant> plant = MakePlant(s.physics.plant, plant_model, s.physics.translation);
   plant->Reset(InitialState(s.initial));
 
   // Control every physics step, or held over `control_period` steps when controller.rate_Hz is lower.
   const long long control_period = ControlPeriodSteps(s);
   const std::unique_ptr<Controller> controller = MakeController(s);
   Sensors sensors(s.sensors, s.seed);
-  const Actuators actuators(s.model, dt);
+  const Actuators actuators(plant_model, dt);
   Disturbances disturbances(s);
-  MassProperties mass{s.model.mass_kg, Eigen::Vector3d(s.model.inertia_kgm2[0], s.model.inertia_kgm2[1],
-                                                       s.model.inertia_kgm2[2])};
+  MassProperties mass{plant_model.mass_kg, Eigen::Vector3d(plant_model.inertia_kgm2[0], plant_model.inertia_kgm2[1],
+                                                           plant_model.inertia_kgm2[2])};
   if (disturbances.UpdateMassProperties(0.0, &mass)) plant->SetMassProperties(mass);
 
   LogLayout log;
@@ -95,14 +98,20 @@ RunResult Simulate(const Scenario& s, LogSink* sink, const std::atomic<int>* sto
 
   RunResult result;
   result.hover_speed_radps = HoverSpeedRadps(s.model);
-  AxisMetricsAccumulator m_roll(dt, s.metrics.band_rad), m_pitch(dt, s.metrics.band_rad),
-      m_yaw(dt, s.metrics.band_rad);
+  AxisMetricsAccumulator m_roll(dt, s.metrics.band_rad), m_pitch(dt, s.metrics.band_rad), m_yaw(dt, s.metrics.band_rad);
   double rotor_dev_sq = 0.0;
+  const AllocationMatrix allocation = Allocation(plant_model);
+  Eigen::Vector3d tau_sq{0.0, 0.0, 0.0};  // Σ over steps of the applied torque² [N² m²]
+  const bool free = s.physics.translation == Translation::kFree;
+  double pos_max_m = 0.0, pos_sq = 0.0;
   Eigen::Vector2d tau_est_err_sq{0.0, 0.0};
   const bool estimates = controller->estimates_disturbance_torque();
 
   PlantInput input;
   input.w_radps = RotorSpeeds(rotor_count, result.hover_speed_radps);  // "applied" before the first step: hover
+  // Commands reach the motors controller.delay_s later; before the first one arrives they hold hover.
+  CommandDelay delay(DelaySteps(s), input.w_radps);
+  result.delay_steps = delay.steps();
   ControlOutput u;
   ControlInput ci;
   ci.dt_s = static_cast<double>(control_period) * dt;
@@ -125,7 +134,7 @@ RunResult Simulate(const Scenario& s, LogSink* sink, const std::atomic<int>* sto
       u = controller->Update(ci);
     }
     // Actuate, then disturb: the loads of this step, and the torque they make about the centre of mass.
-    actuators.Apply(u.w_radps, &input.w_radps);
+    actuators.Apply(delay.Push(u.w_radps), &input.w_radps);
     disturbances.Apply({t, dt, &x, R_WB}, &input.loads, v + col.disturbance);
     const Eigen::Vector3d tau_dist_B = LoadTorque_B(input.loads, R_WB);
 
@@ -133,6 +142,11 @@ RunResult Simulate(const Scenario& s, LogSink* sink, const std::atomic<int>* sto
     m_roll.Add(ref.attitude.roll_rad - att.roll_rad);
     m_pitch.Add(ref.attitude.pitch_rad - att.pitch_rad);
     m_yaw.Add(WrapAngle(ref.attitude.yaw_rad - att.yaw_rad));
+    if (free) {
+      const double d_m = (ref.p_W - x.p_WB_W).norm();
+      pos_max_m = std::max(pos_max_m, d_m);
+      pos_sq += d_m * d_m;
+    }
     if (sink != nullptr && k % s.output.log_every == 0) {
       double* st = v + col.state;
       st[0] = t;
@@ -172,6 +186,7 @@ RunResult Simulate(const Scenario& s, LogSink* sink, const std::atomic<int>* sto
     // Per-step statistics count the steps taken: the final sample has no step (and no fresh command).
     for (double w : input.w_radps) rotor_dev_sq += (w - result.hover_speed_radps) * (w - result.hover_speed_radps);
     if (u.saturated) ++result.saturated_steps;
+    tau_sq += Allocate(allocation, input.w_radps).tau_B.cwiseAbs2();
     if (estimates) tau_est_err_sq += (u.tau_est_B - tau_dist_B.head<2>()).cwiseAbs2();
 
     // Step the plant; a disturbance may then change the body's mass properties for the next step.
@@ -185,6 +200,12 @@ RunResult Simulate(const Scenario& s, LogSink* sink, const std::atomic<int>* sto
   result.yaw = m_yaw.Finish();
   const double taken = static_cast<double>(std::max(k, 1LL));  // steps taken (k = 0: nothing accumulated)
   result.rotor_rms_deviation_radps = std::sqrt(rotor_dev_sq / (rotor_count * taken));
+  result.time_saturated_s = static_cast<double>(result.saturated_steps) * dt;
+  for (int i = 0; i < 3; ++i) result.tau_rms_Nm[static_cast<size_t>(i)] = std::sqrt(tau_sq[i] / taken);
+  if (free) {
+    result.position_max_error_m = pos_max_m;
+    result.position_rms_error_m = std::sqrt(pos_sq / static_cast<double>(k + 1));  // samples t = 0 .. k dt
+  }
   if (estimates) {
     result.tau_est_rms_error_x_Nm = std::sqrt(tau_est_err_sq.x() / taken);
     result.tau_est_rms_error_y_Nm = std::sqrt(tau_est_err_sq.y() / taken);

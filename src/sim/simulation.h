@@ -3,6 +3,7 @@
 // sense (sense.h), control (the registry's controller), actuate (actuate.h), disturb (disturb.h),
 // step (the plant), check (check.h), record (record.h, and the metrics as the run goes).
 
+#include <array>
 #include <atomic>
 #include <optional>
 #include <string>
@@ -25,6 +26,13 @@ struct RunResult {
   double rotor_rms_deviation_radps = 0.0;  ///< RMS over the steps taken and the rotors of w_i - w_hover
   double hover_speed_radps = 0.0;
   long long saturated_steps = 0;
+  double time_saturated_s = 0.0;  ///< saturated_steps·dt_s: time the mixer clamped a command [s]
+  /// Control effort: RMS over the steps taken of the body torque the applied rotor speeds produce (the
+  /// allocation of the applied w², the rotors' whole torque, trim included), x, y, z [N m].
+  std::array<double, 3> tau_rms_Nm{0.0, 0.0, 0.0};
+  /// Free translation: largest and RMS distance |p_ref − p| over every step including t = 0 [m].
+  std::optional<double> position_max_error_m, position_rms_error_m;
+  long long delay_steps = 0;  ///< controller.delay_s as simulated: whole physics steps
   /// Where the controller estimates the disturbance torque: RMS over steps of estimated minus true, body x, y [N m].
   std::optional<double> tau_est_rms_error_x_Nm, tau_est_rms_error_y_Nm;
   double wall_time_s = 0.0;
