@@ -32,6 +32,11 @@ set(XQUAD_TESTS
   render_test
   layout_test
   floquet_test
+  indi_controller_test
+  pid_controller_test
+  position_controller_test
+  delay_test
+  plant_scale_test
 )
 foreach(t ${XQUAD_TESTS})
   add_executable(${t} ${t}.cpp)

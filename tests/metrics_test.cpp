@@ -94,8 +94,9 @@ AxisMetrics WholeSeriesMetrics(const std::vector<double>& e, double dt_s, double
   };
   m.settling_time_s = settling(0.0, band_rad);
   const size_t last = e.size() - 1;
-  const size_t tail = static_cast<double>(last) * dt_s >= 1.0 ? static_cast<size_t>(std::llround(1.0 / dt_s))
-                                                              : static_cast<size_t>(std::llround(0.1 * static_cast<double>(last)));
+  const size_t tail = static_cast<double>(last) * dt_s >= 1.0
+                          ? static_cast<size_t>(std::llround(1.0 / dt_s))
+                          : static_cast<size_t>(std::llround(0.1 * static_cast<double>(last)));
   double sum = 0.0;
   for (size_t k = last - std::min(tail, last); k <= last; ++k) sum += e[k];
   m.steady_state_error_rad = sum / static_cast<double>(std::min(tail, last) + 1);
@@ -123,6 +124,16 @@ TEST(AxisMetricsAccumulator, SpillingToDiskGivesTheWholeSeriesNumbersExactly) {
     for (double v : e) acc.Add(v);
     ExpectSame(acc.Finish(), WholeSeriesMetrics(e, 0.001, 0.01));
   }
+}
+
+// e = c (constant) over samples k = 0..n: IAE = (n+1)·c·dt and ITAE = c·dt²·Σk = c·dt²·n(n+1)/2, exact sums.
+// 1e-12 relative: the sums add n numbers of one sign, each rounding at most 1 ulp (n·1e-16 = 1e-12 at n = 1e4).
+TEST(Metrics, IaeAndItaeOfAConstantAreTheRectangleSums) {
+  const auto e = Sample(10.0, [](double) { return -0.2; });
+  const AxisMetrics m = ComputeAxisMetrics(e, kDt, 0.01);
+  const double n = 10000.0;
+  EXPECT_NEAR(m.iae_rad_s, (n + 1.0) * 0.2 * kDt, 1e-12 * m.iae_rad_s);
+  EXPECT_NEAR(m.itae_rad_s2, 0.2 * kDt * kDt * n * (n + 1.0) / 2.0, 1e-12 * m.itae_rad_s2);
 }
 
 }  // namespace

@@ -3,8 +3,8 @@
 // allocate exactly as often as a run of N steps, so nothing allocates per step — set-up may.
 
 #include <LinearMath/btAlignedAllocator.h>
-#include <malloc.h>
 #include <gtest/gtest.h>
+#include <malloc.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -55,9 +55,9 @@ void* CountingMalloc(size_t n) {
 namespace xquad {
 namespace {
 
-long long AllocationsOfARun(const std::string& scenario, double duration_s, bool log) {
-  const Scenario s = LoadScenario(std::string(XQUAD_SOURCE_DIR) + "/scenarios/paper/" + scenario + ".yaml",
-                                  {{"duration_s", std::to_string(duration_s)}});
+long long AllocationsOfARun(const std::string& scenario, double duration_s, bool log, std::vector<Override> sets = {}) {
+  sets.push_back({"duration_s", std::to_string(duration_s)});
+  const Scenario s = LoadScenario(std::string(XQUAD_SOURCE_DIR) + "/scenarios/paper/" + scenario + ".yaml", sets);
   const std::string path =
       (std::filesystem::temp_directory_path() / ("xquad_alloc_test_" + std::to_string(::getpid()) + ".csv")).string();
   CsvWriter csv(path);
@@ -83,6 +83,20 @@ TEST(StepLoop, AllocatesNothingPerStep) {
   btAlignedAllocSetCustom(CountingMalloc, std::free);
   for (const char* name : {"sine", "square"}) {
     EXPECT_EQ(AllocationsOfARun(name, 1.0, false), AllocationsOfARun(name, 2.0, false)) << name;
+  }
+}
+
+// The newer rows and stages: the delay's ring buffer, INDI, PID, the position loop, plant_scale.
+TEST(StepLoop, DelayAndNewControllersAllocateNothingPerStep) {
+  btAlignedAllocSetCustom(CountingMalloc, std::free);
+  const std::vector<std::vector<Override>> cases = {
+      {{"controller.delay_s", "0.05"}, {"plant_scale.inertia", "1.2"}},
+      {{"controller.type", "indi"}},
+      {{"controller.type", "pid"}},
+      {{"controller.type", "position"}, {"physics.translation", "free"}, {"controller.inner.type", "indi"}}};
+  for (const auto& sets : cases) {
+    EXPECT_EQ(AllocationsOfARun("sine", 1.0, false, sets), AllocationsOfARun("sine", 2.0, false, sets))
+        << sets.front().key_path << "=" << sets.front().yaml_value;
   }
 }
 

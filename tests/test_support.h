@@ -4,9 +4,12 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <complex>
 #include <filesystem>
-#include <initializer_list>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -121,5 +124,70 @@ class TempDir {
  private:
   std::filesystem::path path_;
 };
+
+/// A damped oscillation y ≈ A e^{−σ t} cos(ω_d t + φ): its decay rate σ [1/s] and damped frequency ω_d [rad/s].
+struct DampedMode {
+  double sigma_per_s = 0.0;
+  double omega_d_radps = 0.0;
+};
+
+/// The dominant mode of samples y(t) over [t_from, t_to]: ω_d from the mean spacing of the zero crossings
+/// (linear interpolation between samples), σ from the ratio of the first and last extrema of |y| between them.
+inline DampedMode MeasureDampedMode(const std::vector<double>& t, const std::vector<double>& y, double t_from,
+                                    double t_to) {
+  std::vector<double> crossings;
+  std::vector<std::pair<double, double>> extrema;  // (t, |y|)
+  for (size_t k = 1; k + 1 < y.size(); ++k) {
+    if (t[k] < t_from || t[k + 1] > t_to) continue;
+    if ((y[k] < 0.0) != (y[k + 1] < 0.0)) crossings.push_back(t[k] + (t[k + 1] - t[k]) * y[k] / (y[k] - y[k + 1]));
+    if (std::abs(y[k]) >= std::abs(y[k - 1]) && std::abs(y[k]) > std::abs(y[k + 1])) {
+      extrema.emplace_back(t[k], std::abs(y[k]));
+    }
+  }
+  DampedMode m;
+  EXPECT_GE(crossings.size(), 3u) << "too few zero crossings to measure a frequency";
+  EXPECT_GE(extrema.size(), 2u) << "too few extrema to measure a decay";
+  if (crossings.size() < 2 || extrema.size() < 2) return m;
+  m.omega_d_radps = M_PI * static_cast<double>(crossings.size() - 1) / (crossings.back() - crossings.front());
+  m.sigma_per_s =
+      std::log(extrema.front().second / extrema.back().second) / (extrema.back().first - extrema.front().first);
+  return m;
+}
+
+/// The roots of the polynomial c[0] + c[1] s + ... + c[n] s^n, from its companion matrix.
+inline std::vector<std::complex<double>> PolynomialRoots(const std::vector<double>& c) {
+  const int n = static_cast<int>(c.size()) - 1;
+  Eigen::MatrixXd companion = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 1; i < n; ++i) companion(i, i - 1) = 1.0;
+  for (int i = 0; i < n; ++i) companion(i, n - 1) = -c[static_cast<size_t>(i)] / c[static_cast<size_t>(n)];
+  Eigen::EigenSolver<Eigen::MatrixXd> es(companion);
+  std::vector<std::complex<double>> r;
+  for (int i = 0; i < n; ++i) r.push_back(es.eigenvalues()[i]);
+  return r;
+}
+
+/// The product of two polynomials given by ascending coefficients.
+inline std::vector<double> PolyMul(const std::vector<double>& a, const std::vector<double>& b) {
+  std::vector<double> r(a.size() + b.size() - 1, 0.0);
+  for (size_t i = 0; i < a.size(); ++i)
+    for (size_t j = 0; j < b.size(); ++j) r[i + j] += a[i] * b[j];
+  return r;
+}
+
+/// The sum of two polynomials given by ascending coefficients.
+inline std::vector<double> PolyAdd(std::vector<double> a, const std::vector<double>& b) {
+  if (a.size() < b.size()) a.resize(b.size(), 0.0);
+  for (size_t i = 0; i < b.size(); ++i) a[i] += b[i];
+  return a;
+}
+
+/// The root with a positive imaginary part closest to the origin: the dominant oscillatory pole.
+inline std::complex<double> DominantComplexRoot(const std::vector<std::complex<double>>& roots) {
+  std::complex<double> best(0.0, 0.0);
+  for (const auto& r : roots) {
+    if (r.imag() > 1e-9 && (best == std::complex<double>(0.0, 0.0) || std::abs(r) < std::abs(best))) best = r;
+  }
+  return best;
+}
 
 }  // namespace xquad::test
