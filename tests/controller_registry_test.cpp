@@ -14,8 +14,8 @@
 namespace xquad {
 namespace {
 
-using ::testing::HasSubstr;
 using test::PaperScenario;
+using ::testing::HasSubstr;
 
 std::string ErrorOf(const std::vector<Override>& sets) {
   try {
@@ -28,7 +28,8 @@ std::string ErrorOf(const std::vector<Override>& sets) {
 
 TEST(ControllerRegistry, EveryRowBuildsAControllerThatHovers) {
   for (const ControllerRow& row : ControllerTypes()) {
-    const Scenario s = PaperScenario("sine", {{"controller.type", row.type}});
+    // Free translation, at the origin and at rest: the position loop (which needs it) asks for hover too.
+    const Scenario s = PaperScenario("sine", {{"controller.type", row.type}, {"physics.translation", "free"}});
     const std::unique_ptr<Controller> c = MakeController(s);
     ControlInput in;
     in.w_applied_prev_radps = RotorSpeeds(4, HoverSpeedRadps(s.model));
@@ -41,16 +42,22 @@ TEST(ControllerRegistry, EveryRowBuildsAControllerThatHovers) {
 }
 
 TEST(ControllerRegistry, UnknownTypeNamesTheRegisteredOnes) {
-  EXPECT_THAT(ErrorOf({{"controller.type", "lqr"}}), HasSubstr("unknown controller type 'lqr' (registered: pd, pd_afc"));
+  EXPECT_THAT(ErrorOf({{"controller.type", "lqr"}}),
+              HasSubstr("unknown controller type 'lqr' (registered: pd, pd_afc"));
   EXPECT_THAT(ErrorOf({{"controller.rol.kp", "1"}}), HasSubstr("controller.rol: unknown key"));
 }
 
 TEST(ControllerRegistry, ResolvedScenarioLoadsBackTheSame) {
-  for (const char* type : {"pd", "pd_afc"}) {
-    const Scenario s = PaperScenario("sine", {{"controller.type", type}, {"controller.roll.kp", "0.2"}});
-    const std::string path = (std::filesystem::temp_directory_path() /
-                              ("xquad_reg_" + std::to_string(::getpid()) + "_" + type + ".yaml"))
-                                 .string();
+  for (const char* type : {"pd", "pd_afc", "indi", "pid", "position"}) {
+    const bool cascade = std::string(type) == "position";
+    const Scenario s = PaperScenario("sine", {{"controller.type", type},
+                                              {cascade ? "controller.inner.roll.kp" : "controller.roll.kp", "0.2"},
+                                              {"physics.translation", cascade ? "free" : "locked"},
+                                              {"controller.delay_s", "0.003"},
+                                              {"plant_scale.inertia", "[1.1, 1, 1]"}});
+    const std::string path =
+        (std::filesystem::temp_directory_path() / ("xquad_reg_" + std::to_string(::getpid()) + "_" + type + ".yaml"))
+            .string();
     std::ofstream(path) << test::Resolved(s).dump();  // JSON is YAML
     const Scenario back = LoadScenario(path, {});
     EXPECT_EQ(test::Resolved(back), test::Resolved(s)) << type;

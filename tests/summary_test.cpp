@@ -59,7 +59,8 @@ TEST(Summary, EmptyOptionalsAreNull) {
   EXPECT_TRUE(j["metrics"]["pitch"]["steady_state_error_rad"].is_null());
   EXPECT_FALSE(j["metrics"]["roll"]["settling_time_s"].is_null());
   EXPECT_EQ(j["metrics"]["pitch"].dump(), R"({"max_abs_error_rad":0.0,"rms_error_rad":0.0,"settling_time_s":null,)"
-                                          R"("settling_to_final_s":null,"steady_state_error_rad":null})");
+                                          R"("settling_to_final_s":null,"steady_state_error_rad":null,)"
+                                          R"("iae_rad_s":0.0,"itae_rad_s2":0.0})");
 }
 
 TEST(Summary, StatusNamesAreOkDivergedInterrupted) {

@@ -11,8 +11,8 @@
 #include <sstream>
 #include <utility>
 
-#include "io/text_file.h"
 #include "config/input_error.h"
+#include "io/text_file.h"
 #include "test_support.h"
 
 namespace xquad {
@@ -92,6 +92,18 @@ std::vector<std::pair<std::string, Metric>> ExpectedMetrics() {
   m.emplace_back("tau_est_rms_error_x_Nm", [](const RunResult& r) { return r.tau_est_rms_error_x_Nm; });
   m.emplace_back("tau_est_rms_error_y_Nm", [](const RunResult& r) { return r.tau_est_rms_error_y_Nm; });
   m.emplace_back("steps", [](const RunResult& r) { return static_cast<double>(r.steps); });
+  for (const auto& [name, axis] : axes) {
+    const std::string a = name;
+    m.emplace_back(a + "_iae_rad_s", [axis](const RunResult& r) { return (r.*axis).iae_rad_s; });
+    m.emplace_back(a + "_itae_rad_s2", [axis](const RunResult& r) { return (r.*axis).itae_rad_s2; });
+  }
+  m.emplace_back("time_saturated_s", [](const RunResult& r) { return r.time_saturated_s; });
+  m.emplace_back("tau_rms_x_Nm", [](const RunResult& r) { return r.tau_rms_Nm[0]; });
+  m.emplace_back("tau_rms_y_Nm", [](const RunResult& r) { return r.tau_rms_Nm[1]; });
+  m.emplace_back("tau_rms_z_Nm", [](const RunResult& r) { return r.tau_rms_Nm[2]; });
+  m.emplace_back("position_max_error_m", [](const RunResult& r) { return r.position_max_error_m; });
+  m.emplace_back("position_rms_error_m", [](const RunResult& r) { return r.position_rms_error_m; });
+  m.emplace_back("controller_delay_steps", [](const RunResult& r) { return static_cast<double>(r.delay_steps); });
   return m;
 }
 

@@ -14,13 +14,13 @@
 #include <sstream>
 #include <utility>
 
+#include "config/input_error.h"
+#include "config/suggest.h"
 #include "io/csv.h"
 #include "io/gnuplot.h"
 #include "io/output_dir.h"
 #include "io/progress.h"
 #include "io/text_file.h"
-#include "config/input_error.h"
-#include "config/suggest.h"
 #include "sim/parallel_for.h"
 
 namespace xquad {
@@ -41,6 +41,14 @@ std::vector<std::string> SweepMetricColumns() {
   }
   for (const char* m :
        {"rotor_rms_deviation_radps", "saturated_steps", "tau_est_rms_error_x_Nm", "tau_est_rms_error_y_Nm", "steps"}) {
+    c.emplace_back(m);
+  }
+  // Added later, after the first columns so that those keep their places.
+  for (const char* a : kAxes) {
+    for (const char* m : {"iae_rad_s", "itae_rad_s2"}) c.push_back(fmt::format("{}_{}", a, m));
+  }
+  for (const char* m : {"time_saturated_s", "tau_rms_x_Nm", "tau_rms_y_Nm", "tau_rms_z_Nm", "position_max_error_m",
+                        "position_rms_error_m", "controller_delay_steps"}) {
     c.emplace_back(m);
   }
   return c;
@@ -199,6 +207,12 @@ std::string ResultsRow(const Sweep& s, long long index, const RunResult& r) {
   }
   row += fmt::format(",{},{},{},{},{}", FormatShortest(r.rotor_rms_deviation_radps), r.saturated_steps,
                      ShortestOrEmpty(r.tau_est_rms_error_x_Nm), ShortestOrEmpty(r.tau_est_rms_error_y_Nm), r.steps);
+  for (const AxisMetrics* m : {&r.roll, &r.pitch, &r.yaw}) {
+    row += fmt::format(",{},{}", FormatShortest(m->iae_rad_s), FormatShortest(m->itae_rad_s2));
+  }
+  row += fmt::format(",{},{},{},{},{},{},{}", FormatShortest(r.time_saturated_s), FormatShortest(r.tau_rms_Nm[0]),
+                     FormatShortest(r.tau_rms_Nm[1]), FormatShortest(r.tau_rms_Nm[2]),
+                     ShortestOrEmpty(r.position_max_error_m), ShortestOrEmpty(r.position_rms_error_m), r.delay_steps);
   return row;
 }
 
