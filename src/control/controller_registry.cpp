@@ -2,8 +2,11 @@
 
 #include <algorithm>
 
+#include "control/indi_controller.h"
 #include "control/pd_afc_controller.h"
 #include "control/pd_controller.h"
+#include "control/pid_controller.h"
+#include "control/position_controller.h"
 
 namespace xquad {
 
@@ -14,6 +17,9 @@ std::vector<ControllerRow>& Rows() {
   static std::vector<ControllerRow> rows = {
       PdControllerRow(),
       PdAfcControllerRow(),
+      IndiControllerRow(),
+      PidControllerRow(),
+      PositionControllerRow(),
   };
   return rows;
 }
@@ -35,9 +41,9 @@ const ControllerRow* FindControllerType(const std::string& type) {
   return nullptr;
 }
 
-std::shared_ptr<const ControllerParams> DecodeController(const Decoder& d, const YAML::Node& n,
-                                                         const std::string& path, const ControllerRow& row,
-                                                         const Airframe& a, const std::vector<std::string>& skip) {
+std::shared_ptr<const ControllerParams> DecodeController(const Decoder& d, const YAML::Node& n, const std::string& path,
+                                                         const ControllerRow& row, const Airframe& a,
+                                                         const std::vector<std::string>& skip) {
   Decoder lenient = d;
   lenient.SetTolerated([&](const std::string& key_path) -> std::optional<std::string> {
     const std::string rel = key_path.substr(path.size() + 1);  // below `controller.`
