@@ -80,6 +80,10 @@ gtest_discover_tests(plugin_test DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.bad_plugin_exits_2_writes_nothing
   COMMAND sh -c "rm -rf \"$1\"; \"$0\" run --plugin \"$2\" --out \"$1\" -q; rc=$?; test $rc -eq 2 && test ! -e \"$1\""
           $<TARGET_FILE:xquad> ${CMAKE_CURRENT_BINARY_DIR}/bad_plugin_run $<TARGET_FILE:wrong_abi_plugin>)
+# A data folder named by XQUAD_DATA_DIR that holds no models/ is an error, never passed over.
+add_test(NAME cli.bad_data_dir_exits_2
+  COMMAND sh -c "XQUAD_DATA_DIR=/nonexistent \"$0\" run --out \"$1\" -q 2>&1 | grep -q 'XQUAD_DATA_DIR: /nonexistent: no models/'"
+          $<TARGET_FILE:xquad> ${CMAKE_CURRENT_BINARY_DIR}/bad_data_dir)
 # The installed package: install into a temporary prefix, build the example against it alone, run its scenario
 # with the installed binary from another folder.
 add_test(NAME install.example_plugin_from_the_installed_package
@@ -95,7 +99,8 @@ add_library(layering_with_the_grain EXCLUDE_FROM_ALL layering/control_includes_m
 target_link_libraries(layering_with_the_grain PRIVATE xquad_control)
 add_test(NAME build.include_against_the_grain_fails
          COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target layering_against_the_grain)
-set_tests_properties(build.include_against_the_grain_fails PROPERTIES WILL_FAIL TRUE)
+# Passes only when the build fails for the right reason: the plant header is not found from control.
+set_tests_properties(build.include_against_the_grain_fails PROPERTIES PASS_REGULAR_EXPRESSION "plant/plant.h: No such file")
 add_test(NAME build.include_with_the_grain_builds
          COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target layering_with_the_grain)
 

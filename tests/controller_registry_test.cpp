@@ -73,5 +73,10 @@ TEST(PaperAfcController, IsRefusedOnOtherLayouts) {
             "no error");
 }
 
+TEST(ControllerRegistry, ATypoInsideAnotherTypesSectionIsStillAnError) {
+  EXPECT_THAT(ErrorOf({{"controller.afc.csen", "1"}}), HasSubstr("controller.afc.csen: unknown key (did you mean 'csens'?)"));
+  EXPECT_EQ(ErrorOf({{"controller.afc.csens", "0.1"}}), "no error");  // a real pd_afc key: a warning only
+}
+
 }  // namespace
 }  // namespace xquad

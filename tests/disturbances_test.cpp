@@ -121,5 +121,16 @@ TEST(TorqueDisturbance, AxisMustBeAUnitVector) {
   EXPECT_THAT(ErrorOf(path, {}), HasSubstr("disturbances.1.axis: must be a unit vector"));
 }
 
+TEST(Disturbances, DistNIsAColumnEvenWithoutAPointForce) {
+  const std::string path = WriteScenario("nopf", std::string(R"(name: nopf
+disturbances:
+  - {type: torque, waveform: constant, amplitude_Nm: 0.01}
+)"));
+  RecordingSink sink;
+  Simulate(LoadScenario(path, {{"duration_s", "0.01"}}), &sink);
+  EXPECT_EQ(sink.At(5, "dist_N"), 0.0);
+  EXPECT_EQ(sink.At(5, "dist_torque_Nm"), 0.01);
+}
+
 }  // namespace
 }  // namespace xquad

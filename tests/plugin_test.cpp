@@ -31,6 +31,8 @@ TEST(Plugin, ExampleLqrRegistersAndFliesTheSineCase) {
   LoadPlugin(XQUAD_EXAMPLE_PLUGIN, "--plugin");  // again: a no-op, not a duplicate
   ASSERT_NE(FindControllerType("example_lqr"), nullptr);
   const Scenario s = LoadScenario(test::kSourceDir + "/examples/custom_controller/lqr_sine.yaml", {});
+  // The resolved scenario names the plug-in it needs, so it loads back without --plugin.
+  EXPECT_NE(std::find(s.plugins.begin(), s.plugins.end(), LoadedPlugins().front()), s.plugins.end());
   const RunResult r = Simulate(s, nullptr);
   ASSERT_EQ(r.status, RunStatus::kOk);
   // The LQR is a PD with kp = sqrt(q/r) = 0.1 and kd = sqrt(2 sqrt(q r) Ixx / r) = 0.049: the linear loop's roll
@@ -70,7 +72,8 @@ TEST(Plugin, AScenarioLoadsItsPluginsBesideTheFile) {
   std::filesystem::create_symlink(XQUAD_EXAMPLE_PLUGIN, dir + "/libexample_lqr.so");
   std::ofstream(dir + "/s.yaml") << "plugins: [libexample_lqr.so]\ncontroller: {type: example_lqr}\n";
   const Scenario s = LoadScenario(dir + "/s.yaml", {});
-  EXPECT_EQ(s.plugins, std::vector<std::string>{dir + "/libexample_lqr.so"});  // written back absolute
+  // Written back absolute, the link resolved (the same file as the one this process loaded first).
+  EXPECT_EQ(s.plugins, std::vector<std::string>{std::filesystem::canonical(XQUAD_EXAMPLE_PLUGIN).string()});
   EXPECT_EQ(s.controller.type, "example_lqr");
   std::ofstream(dir + "/bad.yaml") << "plugins: [missing.so]\n";
   try {

@@ -105,7 +105,7 @@ TEST(Scenario, WrongTypeNamesTheKeyAndWhatIsExpected) {
 TEST(Scenario, ImpossibleValueIsAnError) {
   EXPECT_THAT(ErrorOf("", {{"physics.dt_s", "-0.001"}}), HasSubstr("--set: physics.dt_s: must be > 0"));
   EXPECT_THAT(ErrorOf("", {{"model.inertia_kgm2", "[0.01, 0, 0.04]"}}),
-              HasSubstr("--set: model.inertia_kgm2[1]: must be > 0"));
+              HasSubstr("--set: model.inertia_kgm2.1: must be > 0"));
   EXPECT_THAT(ErrorOf("", {{"disturbance.waveform", "triangle"}}),
               HasSubstr("expected one of none, constant, sine, sawtooth, square, pulse, got 'triangle'"));
   EXPECT_THAT(ErrorOf("", {{"duration_s", "1.0005"}}), HasSubstr("whole number of physics steps"));
@@ -163,6 +163,38 @@ TEST(Scenario, ResolvedJsonLoadsBackToTheSameScenario) {
   const nlohmann::ordered_json j = ScenarioToJson(s);
   const std::string p = dir.Write("resolved.yaml", j.dump());  // JSON is YAML
   EXPECT_EQ(ScenarioToJson(LoadScenario(p, {})).dump(), j.dump());
+}
+
+TEST(Scenario, RotorsThatCannotProduceEveryTorqueAreRefused) {
+  const Override pd{"controller.type", "pd"};
+  // All four hubs at the centre of mass: no roll or pitch torque at all.
+  EXPECT_THAT(ErrorOf("", {pd, {"model.rotors", "[{position_m: [0,0,0]}, {position_m: [0,0,0]}, "
+                                                "{position_m: [0,0,0]}, {position_m: [0,0,0]}]"}}),
+              HasSubstr("model.rotors: these 4 rotors cannot produce any roll torque"));
+  // Four hubs on the x axis, alternating spin: roll, pitch and yaw torques exist, but roll is not independent.
+  EXPECT_THAT(ErrorOf("", {pd, {"model.rotors", "[{position_m: [0.2,0,0]}, {position_m: [0.1,0,0], spin: cw}, "
+                                                "{position_m: [-0.1,0,0]}, {position_m: [-0.2,0,0], spin: cw}]"}}),
+              HasSubstr("cannot produce"));
+  std::string nine = "[";
+  for (int i = 0; i < 9; ++i) nine += std::string(i ? ", " : "") + "{position_m: [0.2, 0.1, 0]}";
+  EXPECT_THAT(ErrorOf("", {pd, {"model.rotors", nine + "]"}}), HasSubstr("model.rotors: 9 rotors; at most 8"));
+}
+
+TEST(Scenario, ListEntriesAreNamedWithDotsAndBlameTheirSource) {
+  EXPECT_EQ(ErrorOf("", {{"model.inertia_kgm2.0", "-1"}}), "error: --set: model.inertia_kgm2.0: must be > 0 (got -1)");
+}
+
+TEST(Scenario, AMisspeltSectionIsSuggested) {
+  EXPECT_THAT(ErrorOf("", {{"controler.type", "pd"}}), HasSubstr("controler: unknown key (did you mean 'controller'?)"));
+}
+
+TEST(Scenario, ANullShorthandMakesWayForAList) {
+  const Scenario s = LoadScenario(kSource + "/scenarios/paper/sine.yaml",
+                                  {{"disturbance", "null"}, {"disturbances", "[{type: torque}]"}});
+  ASSERT_EQ(s.disturbances.size(), 1u);
+  EXPECT_EQ(s.disturbances[0].type, "torque");
+  EXPECT_THAT(ErrorOf(kSource + "/scenarios/paper/sine.yaml", {{"disturbances", "[{type: torque}]"}}),
+              HasSubstr("--set disturbance=null drops the first"));
 }
 
 }  // namespace

@@ -94,7 +94,15 @@ TEST(StepLoop, DelayAndNewControllersAllocateNothingPerStep) {
       {{"controller.delay_s", "0.05"}, {"plant_scale.inertia", "1.2"}},
       {{"controller.type", "indi"}},
       {{"controller.type", "pid"}},
-      {{"controller.type", "position"}, {"physics.translation", "free"}, {"controller.inner.type", "indi"}}};
+      {{"controller.type", "position"}, {"physics.translation", "free"}, {"controller.inner.type", "indi"}},
+      {{"controller.type", "pd_afc"}, {"controller.afc.form", "paper"}},
+      {{"controller.type", "pd_afc"}, {"controller.afc.form", "torque"}, {"model.layout", "hex6"}},
+      {{"disturbance", "null"},
+       {"disturbances", "[{type: torque, waveform: sine, amplitude_Nm: 0.01}, {type: point_force, waveform: square}, "
+                        "{type: wind, mean_mps: [1, 2, 0], turbulence: {severity: light, altitude_m: 10}, gust: {amplitude_mps: 2, length_m: 5, start_s: 0.2}}]"},
+       {"model", "tamami2014_aero.yaml"},
+       {"reference.steps", "[{t_s: 0.5, axis: roll, value_rad: 0.1}]"},
+       {"reference.sines", "[{axis: yaw, amplitude_rad: 0.1, frequency_Hz: 1}]"}}};
   for (const auto& sets : cases) {
     EXPECT_EQ(AllocationsOfARun("sine", 1.0, false, sets), AllocationsOfARun("sine", 2.0, false, sets))
         << sets.front().key_path << "=" << sets.front().yaml_value;

@@ -167,6 +167,7 @@ int main(int argc, char** argv) {
   try {
     // Test-only: proves that an internal error is told apart from bad input (exit 70, nothing written).
     if (std::getenv("XQUAD_TEST_INTERNAL_ERROR") != nullptr) throw std::logic_error("XQUAD_TEST_INTERNAL_ERROR is set");
+    CheckDataDirEnvironment();
     for (const std::string& p : plugins) LoadPlugin(p, "--plugin");
     if (run_cmd->parsed()) {
       std::string run_dir;

@@ -1,18 +1,28 @@
 #include "config/data_dir.h"
 
+#include <fmt/format.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <system_error>
 #include <vector>
+
+#include "config/input_error.h"
 
 namespace xquad {
 namespace {
 
 namespace fs = std::filesystem;
 
+const char* DataDirEnvironment() {
+  const char* env = std::getenv("XQUAD_DATA_DIR");
+  return env != nullptr && *env != '\0' ? env : nullptr;
+}
+
 std::vector<fs::path> Candidates() {
   std::vector<fs::path> c;
-  if (const char* env = std::getenv("XQUAD_DATA_DIR"); env != nullptr && *env != '\0') c.emplace_back(env);
+  // A folder the user names is the only one looked in: a wrong one is an error, not a fallback.
+  if (const char* env = DataDirEnvironment()) return {fs::path(env)};
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) {
@@ -33,6 +43,16 @@ const std::string& DataDir() {
     return std::string();
   }();
   return dir;
+}
+
+void CheckDataDirEnvironment() {
+  const char* env = DataDirEnvironment();
+  std::error_code ec;
+  if (env != nullptr && !fs::is_directory(fs::path(env) / "models", ec)) {
+    throw InputError(fmt::format("error: XQUAD_DATA_DIR: {}: no models/ folder there (unset it to use the data "
+                                 "installed beside the binary)",
+                                 env));
+  }
 }
 
 std::string DataDirSearchText() {

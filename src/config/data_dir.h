@@ -9,6 +9,9 @@ namespace xquad {
 /// share/xquad beside it (the build tree). "" when none of them holds models/.
 const std::string& DataDir();
 
+/// Throws InputError when $XQUAD_DATA_DIR is set but holds no models/ (it is never silently passed over).
+void CheckDataDirEnvironment();
+
 /// Where DataDir looks, in order, for messages.
 std::string DataDirSearchText();
 

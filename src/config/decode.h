@@ -53,6 +53,9 @@ class Decoder {
     tolerated_ = std::move(tolerated);
   }
 
+  /// Keys decoded elsewhere that an unknown key's suggestion may still name (e.g. `controller` at the top).
+  void SetAlsoKnown(std::vector<std::string> keys) { also_known_ = std::move(keys); }
+
   [[noreturn]] void Fail(const std::string& path, const std::string& what) const {
     throw InputError(fmt::format("error: {}: {}: {}", tree_.Where(path), path, what));
   }
@@ -95,7 +98,7 @@ class Decoder {
   template <size_t N>
   void Decode(const YAML::Node& n, const std::string& path, std::array<double, N>& out) const {
     if (!n.IsSequence() || n.size() != N) Fail(path, fmt::format("expected a list of {} numbers", N));
-    for (size_t i = 0; i < N; ++i) Decode(n[i], fmt::format("{}[{}]", path, i), out[i]);
+    for (size_t i = 0; i < N; ++i) Decode(n[i], JoinPath(path, std::to_string(i)), out[i]);  // path.i, as --set addresses it
   }
 
   /// A list of config structs; entry i is addressed as `path.i`.
@@ -146,7 +149,11 @@ class Decoder {
       seen.push_back(key);
       if (std::find(known.begin(), known.end(), key) != known.end()) continue;
       const std::optional<std::string> user = tolerated_ ? tolerated_(sub) : std::nullopt;
-      if (!user) Fail(sub, UnknownKeyMessage(key, known));
+      if (!user) {
+        std::vector<std::string> suggest = known;
+        if (path.empty()) suggest.insert(suggest.end(), also_known_.begin(), also_known_.end());
+        Fail(sub, UnknownKeyMessage(key, suggest));
+      }
       if (!user->empty()) Warn(sub, fmt::format("used by {}, ignored here", *user));
     }
   }
@@ -164,6 +171,7 @@ class Decoder {
   const YamlTree& tree_;
   std::vector<std::string>* warnings_;
   std::function<std::optional<std::string>(const std::string&)> tolerated_;
+  std::vector<std::string> also_known_;
 };
 
 // ---- Encoding: the same Fields lists, to JSON. ----

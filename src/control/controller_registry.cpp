@@ -41,6 +41,27 @@ const ControllerRow* FindControllerType(const std::string& type) {
   return nullptr;
 }
 
+namespace {
+
+// Every key under `n` (at relative path `rel`) must be one of `keys`; the first that is not is an error.
+void CheckKnownLeaves(const Decoder& d, const YAML::Node& n, const std::string& rel, const std::string& path,
+                      const std::vector<std::string>& keys) {
+  std::vector<std::string> here;  // the keys `keys` has at this level, for the suggestion
+  for (const std::string& k : keys) {
+    if (k.size() > rel.size() + 1 && k.compare(0, rel.size() + 1, rel + ".") == 0 &&
+        k.find('.', rel.size() + 1) == std::string::npos) {
+      here.push_back(k.substr(rel.size() + 1));
+    }
+  }
+  for (const auto& kv : n) {
+    const std::string key = kv.first.Scalar();
+    if (std::find(here.begin(), here.end(), key) == here.end()) d.Fail(JoinPath(path, key), UnknownKeyMessage(key, here));
+    if (kv.second.IsMap()) CheckKnownLeaves(d, kv.second, rel + "." + key, JoinPath(path, key), keys);
+  }
+}
+
+}  // namespace
+
 std::shared_ptr<const ControllerParams> DecodeController(const Decoder& d, const YAML::Node& n, const std::string& path,
                                                          const ControllerRow& row, const Airframe& a,
                                                          const std::vector<std::string>& skip) {
@@ -55,6 +76,20 @@ std::shared_ptr<const ControllerParams> DecodeController(const Decoder& d, const
     }
     return std::nullopt;
   });
+  // A map that another row reads (controller.afc under pd) is accepted with a warning, but only if every key in it
+  // is one that row knows: a typo inside it stays an error.
+  if (n && n.IsMap()) {
+    const std::vector<std::string> own = row.keys();
+    for (const auto& kv : n) {
+      const std::string key = kv.first.Scalar();
+      if (std::find(own.begin(), own.end(), key) != own.end() || !kv.second.IsMap()) continue;
+      for (const ControllerRow& other : ControllerTypes()) {
+        const std::vector<std::string> keys = other.keys();
+        if (&other == &row || std::find(keys.begin(), keys.end(), key) == keys.end()) continue;
+        CheckKnownLeaves(d, kv.second, key, JoinPath(path, key), keys);
+      }
+    }
+  }
   return row.decode(lenient, n, path, a);
 }
 

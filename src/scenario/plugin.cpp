@@ -23,11 +23,11 @@ std::vector<std::string>& Loaded() {
 
 const std::vector<std::string>& LoadedPlugins() { return Loaded(); }
 
-void LoadPlugin(const std::string& path, const std::string& source) {
+std::string LoadPlugin(const std::string& path, const std::string& source) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw InputError(fmt::format("error: {}: {}: no such plug-in file", source, path));
   const std::string absolute = fs::weakly_canonical(fs::absolute(path), ec).string();
-  if (std::find(Loaded().begin(), Loaded().end(), absolute) != Loaded().end()) return;
+  if (std::find(Loaded().begin(), Loaded().end(), absolute) != Loaded().end()) return absolute;
 
   // Loaded for good (never closed): the registries hold pointers into it.
   void* lib = ::dlopen(absolute.c_str(), RTLD_NOW | RTLD_LOCAL);
@@ -44,11 +44,19 @@ void LoadPlugin(const std::string& path, const std::string& source) {
                                  "it with XQUAD_PLUGIN from scenario/plugin.h)",
                                  source, path));
   }
+  using LayoutFn = unsigned long long (*)();
+  const auto layout = reinterpret_cast<LayoutFn>(::dlsym(lib, "xquad_plugin_layout"));
   if (const int v = abi(); v != kPluginAbiVersion) {
     ::dlclose(lib);
     throw InputError(fmt::format("error: {}: {}: built for plug-in ABI {}, this xquad has ABI {}: rebuild it against "
                                  "this xquad's package",
                                  source, path, v, kPluginAbiVersion));
+  }
+  if (layout == nullptr || layout() != kPluginLayout) {
+    ::dlclose(lib);
+    throw InputError(fmt::format("error: {}: {}: built against other sizes of xquad's interfaces (same ABI number): "
+                                 "rebuild it against this xquad's package",
+                                 source, path));
   }
   PluginRegistrar r;
   reg(r);
@@ -73,6 +81,7 @@ void LoadPlugin(const std::string& path, const std::string& source) {
   for (const ControllerRow& row : r.controllers_) RegisterControllerType(row);
   for (const DisturbanceRow& row : r.disturbances_) RegisterDisturbanceType(row);
   Loaded().push_back(absolute);
+  return absolute;
 }
 
 }  // namespace xquad

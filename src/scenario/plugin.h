@@ -20,6 +20,13 @@ namespace xquad {
 /// built against another version is refused; rebuild it against this xquad.
 inline constexpr int kPluginAbiVersion = 1;
 
+/// The sizes of what crosses the plug-in boundary, folded into one number: a change of layout (kMaxRotors,
+/// kMaxControlSignals, a new field) that nobody remembered to count in kPluginAbiVersion is refused as well.
+inline constexpr unsigned long long kPluginLayout =
+    sizeof(ControlInput) * 1000003ULL ^ sizeof(ControlOutput) * 10007ULL ^ sizeof(ControllerRow) * 101ULL ^
+    sizeof(DisturbanceRow) * 7ULL ^ sizeof(DisturbanceInput) * 1009ULL ^ sizeof(Loads) * 100003ULL ^
+    sizeof(Airframe) * 13ULL ^ sizeof(ControllerContext) * 17ULL ^ sizeof(DisturbanceContext) * 19ULL;
+
 /// What a plug-in's entry point receives: it adds rows; names already registered are errors.
 class PluginRegistrar {
  public:
@@ -27,7 +34,7 @@ class PluginRegistrar {
   void AddDisturbance(const DisturbanceRow& row) { disturbances_.push_back(row); }
 
  private:
-  friend void LoadPlugin(const std::string& path, const std::string& source);
+  friend std::string LoadPlugin(const std::string& path, const std::string& source);
   std::vector<ControllerRow> controllers_;
   std::vector<DisturbanceRow> disturbances_;
 };
@@ -35,7 +42,8 @@ class PluginRegistrar {
 /// Loads the plug-in at `path` (once per file; again is a no-op) and registers its rows, all or none. Throws
 /// InputError naming `source` (--plugin, or FILE:LINE:COL of a `plugins:` entry) when the file cannot be loaded,
 /// has no entry point, was built for another ABI, or registers a name that exists.
-void LoadPlugin(const std::string& path, const std::string& source);
+/// Returns the library's absolute path, symbolic links resolved (how LoadedPlugins names it).
+std::string LoadPlugin(const std::string& path, const std::string& source);
 
 /// The plug-ins loaded so far, as absolute paths, in load order.
 const std::vector<std::string>& LoadedPlugins();
@@ -43,6 +51,7 @@ const std::vector<std::string>& LoadedPlugins();
 }  // namespace xquad
 
 /// Defines a plug-in's entry points; the body receives `xquad::PluginRegistrar& registrar_name`.
-#define XQUAD_PLUGIN(registrar_name)                                                \
-  extern "C" int xquad_plugin_abi_version() { return xquad::kPluginAbiVersion; }  \
+#define XQUAD_PLUGIN(registrar_name)                                                            \
+  extern "C" int xquad_plugin_abi_version() { return xquad::kPluginAbiVersion; }              \
+  extern "C" unsigned long long xquad_plugin_layout() { return xquad::kPluginLayout; }        \
   extern "C" void xquad_plugin_register(xquad::PluginRegistrar& registrar_name)

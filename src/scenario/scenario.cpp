@@ -40,6 +40,7 @@ std::string ResolveModelPath(const std::string& name, const std::string& base_di
   const fs::path p(name);
   if (p.is_absolute()) return p.string();
   if (!base_dir.empty() && fs::exists(fs::path(base_dir) / p)) return (fs::path(base_dir) / p).string();
+  if (DataDir().empty()) return std::string();  // no data folder: nothing to fall back on
   return (fs::path(DataDir()) / "models" / p).string();
 }
 
@@ -61,7 +62,7 @@ std::string ExpandModel(YamlTree* tree) {
   if (!fs::is_regular_file(path)) {
     throw InputError(fmt::format("error: {}: model: no model file '{}' (looked beside the scenario and in {})", where,
                                  m.Scalar(),
-                                 DataDir().empty() ? "no data folder: looked in " + DataDirSearchText()
+                                 DataDir().empty() ? "found no data folder among " + DataDirSearchText()
                                                    : (fs::path(DataDir()) / "models").string()));
   }
   tree->Graft("model", YamlTree::LoadFile(path));
@@ -76,8 +77,7 @@ void LoadScenarioPlugins(const YamlTree& tree, std::vector<std::string>* plugins
   for (size_t i = 0; i < plugins->size(); ++i) {
     std::string& p = (*plugins)[i];
     const fs::path path = fs::path(p).is_absolute() ? fs::path(p) : base / p;
-    LoadPlugin(path.string(), fmt::format("{}: plugins.{}", tree.Where(fmt::format("plugins.{}", i)), i));
-    p = fs::absolute(path).lexically_normal().string();
+    p = LoadPlugin(path.string(), fmt::format("{}: plugins.{}", tree.Where(fmt::format("plugins.{}", i)), i));
   }
 }
 
@@ -93,6 +93,14 @@ void ValidateRotors(const Airframe& a, const Decoder& d) {
   }
   // The mixer needs every thrust and torque reachable: the allocation must have rank 4.
   const AllocationMatrix A = Allocation(a);
+  const char* const kRowNames[] = {"thrust", "roll torque", "pitch torque", "yaw torque"};
+  for (int row = 0; row < 4; ++row) {
+    if (A.row(row).cwiseAbs().maxCoeff() == 0.0) {
+      d.Fail(a.rotors.empty() ? "model.layout" : "model.rotors",
+             fmt::format("these {} rotors cannot produce any {} (the allocation has rank < 4)", A.cols(),
+                         kRowNames[row]));
+    }
+  }
   const Eigen::Matrix4d AAt = A * A.transpose();
   const Eigen::Vector4d scale = AAt.diagonal().cwiseSqrt().cwiseInverse();  // rows to unit length
   const Eigen::Matrix4d normalised = scale.asDiagonal() * AAt * scale.asDiagonal();
@@ -195,11 +203,13 @@ constexpr size_t kMaxDisturbances = 16;
 
 // `disturbance:` (one point force, the shorthand) or `disturbances:` (a list of typed entries); not both.
 void DecodeDisturbances(const Decoder& d, const YamlTree& tree, Scenario* s) {
-  const YAML::Node one = tree.Find("disturbance");
+  const YAML::Node given = tree.Find("disturbance");
   const YAML::Node list = tree.Find("disturbances");
+  // `disturbance: null` (e.g. --set disturbance=null) counts as absent, so a shorthand file can take a list.
+  const YAML::Node one = given && !(given.IsNull() && list) ? given : YAML::Node(YAML::NodeType::Undefined);
   if (one && list) {
     d.Fail("disturbances", fmt::format("give either `disturbance:` (one point force, at {}) or `disturbances:` (a "
-                                       "list), not both",
+                                       "list), not both (--set disturbance=null drops the first)",
                                        d.Where("disturbance")));
   }
   s->disturbances.clear();
@@ -248,7 +258,7 @@ void Validate(const Scenario& s, const Decoder& d) {
   positive(s.model.arm_m, "model.arm_m");
   positive(s.model.kt_Ns2, "model.kt_Ns2");
   positive(s.model.kd_Nms2, "model.kd_Nms2");
-  for (int i = 0; i < 3; ++i) positive(s.model.inertia_kgm2[i], fmt::format("model.inertia_kgm2[{}]", i));
+  for (int i = 0; i < 3; ++i) positive(s.model.inertia_kgm2[i], fmt::format("model.inertia_kgm2.{}", i));
   non_negative(s.model.gravity_mps2, "model.gravity_mps2");
   non_negative(s.model.w_max_radps, "model.w_max_radps");
   non_negative(s.model.tau_motor_s, "model.tau_motor_s");
@@ -316,8 +326,13 @@ Scenario LoadScenario(const std::string& path, const std::vector<Override>& over
     }
     return std::nullopt;
   });
+  decoder.SetAlsoKnown({"controller", "disturbance", "disturbances"});
   decoder.Decode(tree.root(), "", s);
   LoadScenarioPlugins(tree, &s.plugins);
+  // Plug-ins loaded by --plugin are part of what the run needs: the resolved scenario lists them, so it loads back.
+  for (const std::string& p : LoadedPlugins()) {
+    if (std::find(s.plugins.begin(), s.plugins.end(), p) == s.plugins.end()) s.plugins.push_back(p);
+  }
   const Decoder strict(tree, &s.warnings);
   // `rotors:` makes the layout custom; a named layout beside a list is a contradiction.
   if (!s.model.rotors.empty()) {

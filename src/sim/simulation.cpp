@@ -40,6 +40,8 @@ Columns DeclareColumns(int rotor_count, const Disturbances& dist, const Controll
   std::vector<std::string> rotors;
   for (int i = 0; i < rotor_count; ++i) rotors.push_back(fmt::format("w{}_radps", i + 1));
   c.rotors = log->Add(rotors);
+  // dist_N is always a column (the first point force's Dis(t); 0 when the run has none).
+  if (ColumnIndex(dist.channel_names(), "dist_N") < 0) log->Add({"dist_N"});
   c.disturbance = log->Add(dist.channel_names());
   c.command = log->Add({"u1_cmd_N", "tau_x_cmd_Nm", "tau_y_cmd_Nm", "tau_z_cmd_Nm", "tau_dist_x_Nm", "tau_dist_y_Nm",
                         "tau_dist_z_Nm", "saturated"});
