@@ -16,14 +16,7 @@ using ::testing::HasSubstr;
 using test::PaperScenario;
 using test::RecordingSink;
 
-std::string ErrorOf(const std::string& path, const std::vector<Override>& sets) {
-  try {
-    LoadScenario(path, sets);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+std::string ErrorOf(const std::string& path, const std::vector<Override>& sets) { return test::LoadError(path, sets); }
 
 // A scenario file under the test's temp folder.
 std::string WriteScenario(const std::string& name, const std::string& text) {

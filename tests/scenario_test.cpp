@@ -18,14 +18,7 @@ using test::Resolved;
 
 const std::string kSource = XQUAD_SOURCE_DIR;
 
-std::string ErrorOf(const std::string& path, const std::vector<Override>& sets = {}) {
-  try {
-    LoadScenario(path, sets);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+std::string ErrorOf(const std::string& path, const std::vector<Override>& sets = {}) { return test::LoadError(path, sets); }
 
 TEST(Scenario, LoadsEveryShippedScenarioFile) {
   int loaded = 0;

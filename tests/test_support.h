@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "config/input_error.h"
 #include "plant/plant.h"
 #include "scenario/scenario.h"
 #include "sim/simulation.h"
@@ -26,6 +27,17 @@ inline const std::string kSourceDir = XQUAD_SOURCE_DIR;
 /// scenarios/paper/<name>.yaml with overrides applied.
 inline Scenario PaperScenario(const std::string& name, const std::vector<Override>& sets = {}) {
   return LoadScenario(kSourceDir + "/scenarios/paper/" + name + ".yaml", sets);
+}
+
+/// The message of the InputError that loading `path` (empty: the embedded default) with `sets` throws, or
+/// "no error".
+inline std::string LoadError(const std::string& path, const std::vector<Override>& sets = {}) {
+  try {
+    LoadScenario(path, sets);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
 }
 
 /// Keeps every logged row: the typed fields in `rows`, every column's value in `values` (row k's columns in

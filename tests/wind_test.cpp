@@ -34,14 +34,7 @@ std::string WindFile(const test::TempDir& dir, const std::string& header, const 
 const std::string kAeroLocked =
     "name: w\nduration_s: 1\nmodel: " + test::kSourceDir + "/models/tamami2014_aero.yaml\ncontroller: {type: pd}\n";
 
-std::string ErrorOf(const std::string& path, const std::vector<Override>& sets) {
-  try {
-    LoadScenario(path, sets);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+std::string ErrorOf(const std::string& path, const std::vector<Override>& sets) { return test::LoadError(path, sets); }
 
 TEST(Aero, SteadyWindOnAStillBodyGivesTheDragFormulas) {
   const AeroConfig a = Aero();
