@@ -15,10 +15,10 @@
 #include <vector>
 
 #include "config/data_dir.h"
+#include "config/input_error.h"
 #include "io/csv.h"
 #include "model/airframe.h"
 #include "plant/bullet_bare.h"
-#include "config/input_error.h"
 #include "scenario/scenario.h"
 #include "sim/disturb.h"
 #include "sim/simulation.h"

@@ -65,7 +65,8 @@ FfmpegPipe::FfmpegPipe(const std::string& ffmpeg_path, const std::string& mp4_pa
   ::close(fds[0]);
   if (rc != 0) {
     ::close(fds[1]);
-    throw EnvironmentError(fmt::format("cannot start {} (Debian: apt-get install ffmpeg): {}", ffmpeg_path, std::strerror(rc)));
+    throw EnvironmentError(
+        fmt::format("cannot start {} (Debian: apt-get install ffmpeg): {}", ffmpeg_path, std::strerror(rc)));
   }
   pid_ = pid;
   fd_ = fds[1];

@@ -85,8 +85,8 @@ TEST(PaperAfc, ReproducesEqs19To23OnOneStep) {
   EXPECT_NEAR(afc.tau_est_B().y(), -0.0025, 1e-12);
 }
 
-// The step loop's plumbing (the law's step 2, W from the applied speeds): at step k the law gets the measured rate of step k and the
-// speeds applied over step k-1, AFC increment included. Replaying the log through a fresh PaperAfc with
+// The step loop's plumbing (the law's step 2, W from the applied speeds): at step k the law gets the measured rate of
+// step k and the speeds applied over step k-1, AFC increment included. Replaying the log through a fresh PaperAfc with
 // exactly those inputs must give the logged w_afc bit for bit; feeding it the mixer's speeds, or the
 // speeds of step k, would not.
 TEST(PaperAfc, StepLoopFeedsItThePreviousStepsAppliedSpeeds) {
@@ -98,15 +98,15 @@ TEST(PaperAfc, StepLoopFeedsItThePreviousStepsAppliedSpeeds) {
   ASSERT_EQ(Simulate(s, &sink).status, RunStatus::kOk);
   PaperAfc replay(s.model, 0.15);
   RotorSpeeds applied_before(4, HoverSpeedRadps(s.model));  // before the first step: hover
-  for (size_t k = 0; k + 1 < sink.rows.size(); ++k) {  // the final row has no update
+  for (size_t k = 0; k + 1 < sink.rows.size(); ++k) {       // the final row has no update
     const Eigen::Vector2d w_afc = replay.Update(sink.rows[k].w_WB_B, s.physics.dt_s, applied_before);
     ASSERT_EQ(w_afc, Eigen::Vector2d(sink.At(k, "w_afc_roll_radps"), sink.At(k, "w_afc_pitch_radps"))) << "step " << k;
     applied_before = RowSpeeds(sink, k);
   }
 }
 
-// The whole increment goes to each rotor, with the differential's sign: w = 1000 + roll (+,+,-,-)·(-150) + pitch (-,+,+,-)·50
-// = (800, 900, 1200, 1100); a 1150 rad/s limit clamps rotor 3.
+// The whole increment goes to each rotor, with the differential's sign: w = 1000 + roll (+,+,-,-)·(-150) + pitch
+// (-,+,+,-)·50 = (800, 900, 1200, 1100); a 1150 rad/s limit clamps rotor 3.
 TEST(PaperAfc, AddsWholeIncrementWithRollAndPitchPatternsThenClamps) {
   RotorSpeeds w = Speeds({1000.0, 1000.0, 1000.0, 1000.0});
   EXPECT_FALSE(AddAfcSpeeds({-150.0, 50.0}, 0.0, &w));

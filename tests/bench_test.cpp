@@ -2,16 +2,16 @@
 // documented keys with consistent values. No assertion on speed.
 
 #include "bench/bench.h"
-#include "test_support.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "config/input_error.h"
 #include "model/attitude.h"
 #include "plant/bullet_bare.h"
 #include "plant/bullet_plant.h"
-#include "config/input_error.h"
+#include "test_support.h"
 
 namespace xquad {
 namespace {

@@ -74,7 +74,8 @@ TEST(PaperAfcController, IsRefusedOnOtherLayouts) {
 }
 
 TEST(ControllerRegistry, ATypoInsideAnotherTypesSectionIsStillAnError) {
-  EXPECT_THAT(ErrorOf({{"controller.afc.csen", "1"}}), HasSubstr("controller.afc.csen: unknown key (did you mean 'csens'?)"));
+  EXPECT_THAT(ErrorOf({{"controller.afc.csen", "1"}}),
+              HasSubstr("controller.afc.csen: unknown key (did you mean 'csens'?)"));
   EXPECT_EQ(ErrorOf({{"controller.afc.csens", "0.1"}}), "no error");  // a real pd_afc key: a warning only
 }
 

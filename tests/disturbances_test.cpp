@@ -12,17 +12,17 @@
 namespace xquad {
 namespace {
 
-using ::testing::HasSubstr;
 using test::PaperScenario;
 using test::RecordingSink;
+using ::testing::HasSubstr;
 
 std::string ErrorOf(const std::string& path, const std::vector<Override>& sets) { return test::LoadError(path, sets); }
 
 // A scenario file under the test's temp folder.
 std::string WriteScenario(const std::string& name, const std::string& text) {
-  const std::string path = (std::filesystem::temp_directory_path() /
-                            ("xquad_dist_" + std::to_string(::getpid()) + "_" + name + ".yaml"))
-                               .string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("xquad_dist_" + std::to_string(::getpid()) + "_" + name + ".yaml"))
+          .string();
   std::ofstream(path) << text;
   return path;
 }
@@ -77,8 +77,7 @@ TEST(Disturbances, SeedsDifferPerEntryAndDependOnlyOnSeedAndIndex) {
 // Two half loads at the same point act as one whole: the plants sum r × F over the list. Equal to rounding:
 // the sum 0.1 + 0.1 is exact, but the torques are added after the cross products (1e-15 relative).
 TEST(Disturbances, TwoHalfForcesAtOnePointActAsOne) {
-  const std::string path = WriteScenario(
-      "halves", R"(name: halves
+  const std::string path = WriteScenario("halves", R"(name: halves
 model: )" XQUAD_SOURCE_DIR R"(/models/tamami2014.yaml
 duration_s: 5
 disturbances:

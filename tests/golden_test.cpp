@@ -39,24 +39,29 @@ std::vector<GoldenCase> Cases() {
     const std::string base = std::string(d) + "_";
     cases.push_back({base + "pd", file, {}});
     for (const char* cs : {"0.13", "0.15", "0.18"}) {
-      cases.push_back({base + "pd_afc_paper_" + cs, file,
-                       {"controller.type=pd_afc", "controller.afc.form=paper", std::string("controller.afc.csens=") + cs}});
+      cases.push_back(
+          {base + "pd_afc_paper_" + cs,
+           file,
+           {"controller.type=pd_afc", "controller.afc.form=paper", std::string("controller.afc.csens=") + cs}});
     }
-    cases.push_back({base + "pd_afc_torque_1", file,
+    cases.push_back({base + "pd_afc_torque_1",
+                     file,
                      {"controller.type=pd_afc", "controller.afc.form=torque", "controller.afc.gain=1"}});
   }
   const std::string sine = "scenarios/paper/sine.yaml";
   cases.push_back({"sine_rigid_pd", sine, {"physics.plant=rigid"}});
   cases.push_back({"sine_paper_plant_pd", sine, {"physics.plant=paper"}});
-  cases.push_back({"sine_rigid_torque", sine,
-                   {"physics.plant=rigid", "controller.type=pd_afc", "controller.afc.form=torque"}});
+  cases.push_back(
+      {"sine_rigid_torque", sine, {"physics.plant=rigid", "controller.type=pd_afc", "controller.afc.form=torque"}});
   cases.push_back({"sine_free_pd", sine, {"physics.translation=free", "initial.pitch_rad=0.05"}});
-  cases.push_back({"sine_noisy_paper_afc", sine,
-                   {"controller.type=pd_afc", "sensors.gyro_noise_radps=0.01", "sensors.gyro_bias_radps=[0.001,0,0]",
-                    "seed=7"}});
-  cases.push_back({"square_lag_wmax_rate", "scenarios/paper/square.yaml",
-                   {"model.tau_motor_s=0.02", "model.w_max_radps=950", "controller.rate_Hz=250",
-                    "initial.yaw_rad=0.3", "output.log_every=3"}});
+  cases.push_back(
+      {"sine_noisy_paper_afc",
+       sine,
+       {"controller.type=pd_afc", "sensors.gyro_noise_radps=0.01", "sensors.gyro_bias_radps=[0.001,0,0]", "seed=7"}});
+  cases.push_back({"square_lag_wmax_rate",
+                   "scenarios/paper/square.yaml",
+                   {"model.tau_motor_s=0.02", "model.w_max_radps=950", "controller.rate_Hz=250", "initial.yaw_rad=0.3",
+                    "output.log_every=3"}});
   return cases;
 }
 
@@ -74,7 +79,8 @@ std::string Sha256(const std::string& path) {
 // "metrics" flattened to dotted key paths, leaves only.
 void Flatten(const Json& j, const std::string& prefix, Json* out) {
   if (j.is_object()) {
-    for (auto it = j.begin(); it != j.end(); ++it) Flatten(it.value(), prefix.empty() ? it.key() : prefix + "." + it.key(), out);
+    for (auto it = j.begin(); it != j.end(); ++it)
+      Flatten(it.value(), prefix.empty() ? it.key() : prefix + "." + it.key(), out);
   } else {
     (*out)[prefix] = j;
   }

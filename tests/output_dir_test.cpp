@@ -69,7 +69,8 @@ TEST(OutputDir, AFileWhereTheFolderShouldBeIsAnInputError) {
     OutputDir out(dir.string(), "--out");
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "error: --out: " + dir.string() + ": exists and is not a folder");  // named by the caller
+    EXPECT_EQ(std::string(e.what()),
+              "error: --out: " + dir.string() + ": exists and is not a folder");  // named by the caller
   }
 }
 

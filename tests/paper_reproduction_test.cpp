@@ -104,7 +104,8 @@ TEST(PaperReproduction, TableHasOneLinePerClaim) {
   const std::vector<PaperRun> runs = PaperRuns();
   const std::vector<PaperRunOutcome> outcomes(runs.size());
   const std::vector<ClaimCheck> claims = CheckClaims(runs, outcomes);
-  EXPECT_EQ(claims.size(), 6u);  // the paper's claims: AFC beats PD, 0.15 best and settled in 5 s (constant), 0.18 best x3
+  EXPECT_EQ(claims.size(),
+            6u);  // the paper's claims: AFC beats PD, 0.15 best and settled in 5 s (constant), 0.18 best x3
   const std::string md = PaperTableMarkdown(runs, outcomes);
   size_t lines = 0;
   for (size_t p = md.find("**holds**"); p != std::string::npos; p = md.find("**holds**", p + 1)) ++lines;

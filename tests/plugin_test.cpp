@@ -44,7 +44,8 @@ TEST(Plugin, ExampleLqrRegistersAndFliesTheSineCase) {
 }
 
 TEST(Plugin, AFileThatIsNotThereIsAnInputError) {
-  EXPECT_THAT(ErrorOf("/nonexistent/libx.so"), HasSubstr("error: --plugin: /nonexistent/libx.so: no such plug-in file"));
+  EXPECT_THAT(ErrorOf("/nonexistent/libx.so"),
+              HasSubstr("error: --plugin: /nonexistent/libx.so: no such plug-in file"));
 }
 
 TEST(Plugin, AFileThatIsNoLibraryIsAnInputError) {
@@ -65,7 +66,8 @@ TEST(Plugin, ANameThatExistsIsRefusedAndNothingIsRegistered) {
 }
 
 TEST(Plugin, AScenarioLoadsItsPluginsBesideTheFile) {
-  const std::string dir = (std::filesystem::temp_directory_path() / ("xquad_plugin_" + std::to_string(::getpid()))).string();
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / ("xquad_plugin_" + std::to_string(::getpid()))).string();
   std::filesystem::create_directories(dir);
   // A link to the built library: the same file, so loading it again in this process is a no-op.
   std::filesystem::remove(dir + "/libexample_lqr.so");

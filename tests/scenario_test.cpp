@@ -13,12 +13,14 @@ namespace xquad {
 namespace {
 
 namespace fs = std::filesystem;
-using ::testing::HasSubstr;
 using test::Resolved;
+using ::testing::HasSubstr;
 
 const std::string kSource = XQUAD_SOURCE_DIR;
 
-std::string ErrorOf(const std::string& path, const std::vector<Override>& sets = {}) { return test::LoadError(path, sets); }
+std::string ErrorOf(const std::string& path, const std::vector<Override>& sets = {}) {
+  return test::LoadError(path, sets);
+}
 
 TEST(Scenario, LoadsEveryShippedScenarioFile) {
   int loaded = 0;
@@ -161,12 +163,16 @@ TEST(Scenario, ResolvedJsonLoadsBackToTheSameScenario) {
 TEST(Scenario, RotorsThatCannotProduceEveryTorqueAreRefused) {
   const Override pd{"controller.type", "pd"};
   // All four hubs at the centre of mass: no roll or pitch torque at all.
-  EXPECT_THAT(ErrorOf("", {pd, {"model.rotors", "[{position_m: [0,0,0]}, {position_m: [0,0,0]}, "
-                                                "{position_m: [0,0,0]}, {position_m: [0,0,0]}]"}}),
+  EXPECT_THAT(ErrorOf("", {pd,
+                           {"model.rotors",
+                            "[{position_m: [0,0,0]}, {position_m: [0,0,0]}, "
+                            "{position_m: [0,0,0]}, {position_m: [0,0,0]}]"}}),
               HasSubstr("model.rotors: these 4 rotors cannot produce any roll torque"));
   // Four hubs on the x axis, alternating spin: roll, pitch and yaw torques exist, but roll is not independent.
-  EXPECT_THAT(ErrorOf("", {pd, {"model.rotors", "[{position_m: [0.2,0,0]}, {position_m: [0.1,0,0], spin: cw}, "
-                                                "{position_m: [-0.1,0,0]}, {position_m: [-0.2,0,0], spin: cw}]"}}),
+  EXPECT_THAT(ErrorOf("", {pd,
+                           {"model.rotors",
+                            "[{position_m: [0.2,0,0]}, {position_m: [0.1,0,0], spin: cw}, "
+                            "{position_m: [-0.1,0,0]}, {position_m: [-0.2,0,0], spin: cw}]"}}),
               HasSubstr("cannot produce"));
   std::string nine = "[";
   for (int i = 0; i < 9; ++i) nine += std::string(i ? ", " : "") + "{position_m: [0.2, 0.1, 0]}";
@@ -178,7 +184,8 @@ TEST(Scenario, ListEntriesAreNamedWithDotsAndBlameTheirSource) {
 }
 
 TEST(Scenario, AMisspeltSectionIsSuggested) {
-  EXPECT_THAT(ErrorOf("", {{"controler.type", "pd"}}), HasSubstr("controler: unknown key (did you mean 'controller'?)"));
+  EXPECT_THAT(ErrorOf("", {{"controler.type", "pd"}}),
+              HasSubstr("controler: unknown key (did you mean 'controller'?)"));
 }
 
 TEST(Scenario, ANullShorthandMakesWayForAList) {

@@ -16,7 +16,8 @@ using test::PaperScenario;
 using test::RecordingSink;
 using test::Resolved;
 
-// The PD fixed point under the constant load: KP φ = -A Loye cos φ (the load at +y pushes the left side down), by Newton's method.
+// The PD fixed point under the constant load: KP φ = -A Loye cos φ (the load at +y pushes the left side down), by
+// Newton's method.
 double ConstantCaseEquilibriumRad(double kp, double a_loye) {
   double phi = 0.0;
   for (int i = 0; i < 50; ++i) phi -= (kp * phi + a_loye * std::cos(phi)) / (kp - a_loye * std::sin(phi));
@@ -45,7 +46,8 @@ TEST(Simulation, ConstantDisturbanceSettlesAtThePdFixedPoint) {
   RecordingSink sink;
   ASSERT_EQ(Simulate(s, &sink).status, RunStatus::kOk);
   const auto j = Resolved(s);
-  const double a_loye = j["disturbance"]["amplitude_N"].template get<double>() * j["disturbance"]["offset_m"][1].template get<double>();
+  const double a_loye =
+      j["disturbance"]["amplitude_N"].template get<double>() * j["disturbance"]["offset_m"][1].template get<double>();
   const double phi_eq = ConstantCaseEquilibriumRad(j["controller"]["roll"]["kp"].template get<double>(), a_loye);
   EXPECT_NEAR(phi_eq, -0.3658, 5e-5);  // the documented equilibrium, to its four digits
   // The transient decays as exp(-ζ ω_n t) = exp(-1.5 t): 2e-10 after 15 s; the equilibrium itself

@@ -98,8 +98,10 @@ TEST(StepLoop, DelayAndNewControllersAllocateNothingPerStep) {
       {{"controller.type", "pd_afc"}, {"controller.afc.form", "paper"}},
       {{"controller.type", "pd_afc"}, {"controller.afc.form", "torque"}, {"model.layout", "hex6"}},
       {{"disturbance", "null"},
-       {"disturbances", "[{type: torque, waveform: sine, amplitude_Nm: 0.01}, {type: point_force, waveform: square}, "
-                        "{type: wind, mean_mps: [1, 2, 0], turbulence: {severity: light, altitude_m: 10}, gust: {amplitude_mps: 2, length_m: 5, start_s: 0.2}}]"},
+       {"disturbances",
+        "[{type: torque, waveform: sine, amplitude_Nm: 0.01}, {type: point_force, waveform: square}, "
+        "{type: wind, mean_mps: [1, 2, 0], turbulence: {severity: light, altitude_m: 10}, gust: {amplitude_mps: 2, "
+        "length_m: 5, start_s: 0.2}}]"},
        {"model", "tamami2014_aero.yaml"},
        {"reference.steps", "[{t_s: 0.5, axis: roll, value_rad: 0.1}]"},
        {"reference.sines", "[{axis: yaw, amplitude_rad: 0.1, frequency_Hz: 1}]"}}};

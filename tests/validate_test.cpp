@@ -58,11 +58,11 @@ TEST(Validate, TumblingBulletConvergesToRigid) {
   // Bullet integrates ω × Iω by one implicit (backward Euler) Newton step in the body frame
   // (BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY), first order: bullet vs rigid halves with dt on every axis.
   Scenario s = PaperCase("sine", {{"controller.roll", "{kp: 0, kd: 0}"},
-                                   {"controller.pitch", "{kp: 0, kd: 0}"},
-                                   {"controller.yaw", "{kp: 0, kd: 0}"},
-                                   {"controller.altitude", "{kp: 0, kd: 0}"},
-                                   {"disturbance.waveform", "none"},
-                                   {"model.inertia_kgm2", "[0.01, 0.02, 0.03]"}});
+                                  {"controller.pitch", "{kp: 0, kd: 0}"},
+                                  {"controller.yaw", "{kp: 0, kd: 0}"},
+                                  {"controller.altitude", "{kp: 0, kd: 0}"},
+                                  {"disturbance.waveform", "none"},
+                                  {"model.inertia_kgm2", "[0.01, 0.02, 0.03]"}});
   s.duration_s = 5.0;
   s.initial.p_radps = 1.0;
   s.initial.q_radps = 0.5;

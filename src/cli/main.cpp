@@ -6,9 +6,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
-#include <stdexcept>
 #include <filesystem>
 #include <new>
+#include <stdexcept>
 
 #include "bench/bench.h"
 #include "cli/paper_command.h"
@@ -28,9 +28,11 @@ namespace {
 // The registries' rows, for `xquad run --help`.
 std::string RegisteredTypesText() {
   std::string text = "controller.type (registered):\n";
-  for (const xquad::ControllerRow& r : xquad::ControllerTypes()) text += std::string("  ") + r.type + ": " + r.summary + "\n";
+  for (const xquad::ControllerRow& r : xquad::ControllerTypes())
+    text += std::string("  ") + r.type + ": " + r.summary + "\n";
   text += "disturbances[i].type (registered; `disturbance:` is one point_force):\n";
-  for (const xquad::DisturbanceRow& r : xquad::DisturbanceTypes()) text += std::string("  ") + r.type + ": " + r.summary + "\n";
+  for (const xquad::DisturbanceRow& r : xquad::DisturbanceTypes())
+    text += std::string("  ") + r.type + ": " + r.summary + "\n";
   return text;
 }
 

@@ -6,10 +6,10 @@
 
 #include "cli/exit_codes.h"
 #include "cli/run_command.h"
+#include "config/input_error.h"
 #include "io/output_dir.h"
 #include "io/summary.h"
 #include "io/text_file.h"
-#include "config/input_error.h"
 #include "scenario/scenario.h"
 #include "validate/validate.h"
 

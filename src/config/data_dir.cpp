@@ -49,9 +49,10 @@ void CheckDataDirEnvironment() {
   const char* env = DataDirEnvironment();
   std::error_code ec;
   if (env != nullptr && !fs::is_directory(fs::path(env) / "models", ec)) {
-    throw InputError(fmt::format("error: XQUAD_DATA_DIR: {}: no models/ folder there (unset it to use the data "
-                                 "installed beside the binary)",
-                                 env));
+    throw InputError(
+        fmt::format("error: XQUAD_DATA_DIR: {}: no models/ folder there (unset it to use the data "
+                    "installed beside the binary)",
+                    env));
   }
 }
 

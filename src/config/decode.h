@@ -98,7 +98,8 @@ class Decoder {
   template <size_t N>
   void Decode(const YAML::Node& n, const std::string& path, std::array<double, N>& out) const {
     if (!n.IsSequence() || n.size() != N) Fail(path, fmt::format("expected a list of {} numbers", N));
-    for (size_t i = 0; i < N; ++i) Decode(n[i], JoinPath(path, std::to_string(i)), out[i]);  // path.i, as --set addresses it
+    for (size_t i = 0; i < N; ++i)
+      Decode(n[i], JoinPath(path, std::to_string(i)), out[i]);  // path.i, as --set addresses it
   }
 
   /// A list of config structs; entry i is addressed as `path.i`.

@@ -6,10 +6,10 @@
 #include <cstdlib>
 
 /// Aborts with file:line and `msg` when `cond` is false, in every build type.
-#define XQ_DEMAND(cond, msg)                                                                           \
-  do {                                                                                                 \
-    if (!(cond)) {                                                                                     \
+#define XQ_DEMAND(cond, msg)                                                                             \
+  do {                                                                                                   \
+    if (!(cond)) {                                                                                       \
       std::fprintf(stderr, "xquad: internal error at %s:%d: %s (%s)\n", __FILE__, __LINE__, msg, #cond); \
-      std::abort();                                                                                    \
-    }                                                                                                  \
+      std::abort();                                                                                      \
+    }                                                                                                    \
   } while (false)

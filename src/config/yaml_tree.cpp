@@ -84,8 +84,8 @@ void YamlTree::Set(const std::string& key_path, const std::string& yaml_value, c
   auto entry = [&](const std::string& part, const std::string& at) {
     size_t index = 0;
     if (!ParseIndex(part, &index)) {
-      throw InputError(fmt::format("error: {}: {}: {} is a list: expected an entry's index, got '{}'", source,
-                                   key_path, at, part));
+      throw InputError(
+          fmt::format("error: {}: {}: {} is a list: expected an entry's index, got '{}'", source, key_path, at, part));
     }
     if (index >= node.size()) {
       throw InputError(fmt::format("error: {}: {}: index {} is past the end of {} ({} entries)", source, key_path,

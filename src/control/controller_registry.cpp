@@ -15,11 +15,7 @@ namespace {
 // The built-in rows, then what plug-ins add.
 std::vector<ControllerRow>& Rows() {
   static std::vector<ControllerRow> rows = {
-      PdControllerRow(),
-      PdAfcControllerRow(),
-      IndiControllerRow(),
-      PidControllerRow(),
-      PositionControllerRow(),
+      PdControllerRow(), PdAfcControllerRow(), IndiControllerRow(), PidControllerRow(), PositionControllerRow(),
   };
   return rows;
 }
@@ -55,7 +51,8 @@ void CheckKnownLeaves(const Decoder& d, const YAML::Node& n, const std::string& 
   }
   for (const auto& kv : n) {
     const std::string key = kv.first.Scalar();
-    if (std::find(here.begin(), here.end(), key) == here.end()) d.Fail(JoinPath(path, key), UnknownKeyMessage(key, here));
+    if (std::find(here.begin(), here.end(), key) == here.end())
+      d.Fail(JoinPath(path, key), UnknownKeyMessage(key, here));
     if (kv.second.IsMap()) CheckKnownLeaves(d, kv.second, rel + "." + key, JoinPath(path, key), keys);
   }
 }

@@ -40,7 +40,8 @@ std::shared_ptr<const ControllerParams> Decode(const Decoder& d, const YAML::Nod
   if (!(afc.csens >= 0.0 && afc.csens <= 1.0)) {
     d.Fail(JoinPath(at, "csens"), fmt::format("must lie in [0, 1] (got {})", afc.csens));
   }
-  if (!(afc.gain >= 0.0 && afc.gain <= 1.0)) d.Fail(JoinPath(at, "gain"), fmt::format("must lie in [0, 1] (got {})", afc.gain));
+  if (!(afc.gain >= 0.0 && afc.gain <= 1.0))
+    d.Fail(JoinPath(at, "gain"), fmt::format("must lie in [0, 1] (got {})", afc.gain));
   if (!(afc.inertia_scale > 0.0)) {
     d.Fail(JoinPath(at, "inertia_scale"), fmt::format("must be > 0 (got {})", afc.inertia_scale));
   }

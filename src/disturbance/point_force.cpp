@@ -31,7 +31,8 @@ void PointForceSource::AddLoads(const DisturbanceInput& in, Loads* loads, double
 PointForceConfig DecodePointForce(const Decoder& d, const YAML::Node& n, const std::string& path) {
   PointForceConfig c;
   d.Decode(n, path, c);
-  if (!(c.frequency_Hz >= 0.0)) d.Fail(JoinPath(path, "frequency_Hz"), fmt::format("must be >= 0 (got {})", c.frequency_Hz));
+  if (!(c.frequency_Hz >= 0.0))
+    d.Fail(JoinPath(path, "frequency_Hz"), fmt::format("must be >= 0 (got {})", c.frequency_Hz));
   if (!(c.length_s >= 0.0)) d.Fail(JoinPath(path, "length_s"), fmt::format("must be >= 0 (got {})", c.length_s));
   return c;
 }
@@ -41,10 +42,11 @@ std::shared_ptr<const DisturbanceParams> MakePointForceParams(const PointForceCo
 }
 
 DisturbanceRow PointForceRow() {
-  return {"point_force", "a force Dis(t) along -z of the world or body frame at a body point (the paper's load)",
-          [](const Decoder& d, const YAML::Node& n, const std::string& path) -> std::shared_ptr<const DisturbanceParams> {
-            return MakePointForceParams(DecodePointForce(d, n, path));
-          }};
+  return {
+      "point_force", "a force Dis(t) along -z of the world or body frame at a body point (the paper's load)",
+      [](const Decoder& d, const YAML::Node& n, const std::string& path) -> std::shared_ptr<const DisturbanceParams> {
+        return MakePointForceParams(DecodePointForce(d, n, path));
+      }};
 }
 
 }  // namespace xquad

@@ -14,7 +14,6 @@ namespace {
 constexpr size_t kBufferBytes = 1 << 20;
 constexpr size_t kMaxNumberBytes = 25;  // the longest shortest-round-trip double, "-2.2250738585072014e-308", and ','
 
-
 }  // namespace
 
 std::string FormatShortest(double v) {

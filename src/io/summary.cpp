@@ -3,8 +3,8 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "xquad/version.h"
 #include "config/input_error.h"
+#include "xquad/version.h"
 
 namespace xquad {
 nlohmann::ordered_json OrNull(const std::optional<double>& v) {

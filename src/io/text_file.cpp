@@ -4,8 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "io/csv.h"
 #include "config/input_error.h"
+#include "io/csv.h"
 
 namespace xquad {
 

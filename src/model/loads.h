@@ -17,7 +17,7 @@ constexpr const auto& EnumNames(ForceFrame) { return kForceFrameNames; }
 
 /// A force F, in `frame`, acting at the body point p_B.
 struct PointForce {
-  Eigen::Vector3d f{0.0, 0.0, 0.0};    ///< [N], in `frame`
+  Eigen::Vector3d f{0.0, 0.0, 0.0};  ///< [N], in `frame`
   ForceFrame frame = ForceFrame::kWorld;
   Eigen::Vector3d p_B{0.0, 0.0, 0.0};  ///< point of application, body frame, from the centre of mass [m]
 };

@@ -22,7 +22,8 @@ struct PaperRun {
   std::string afc_gain;             ///< gain as given to --set; empty unless torque form
   std::string label;                ///< legend and column title, e.g. "PDAFC 0.15"
   std::vector<Override> overrides;  ///< what `xquad run --set` would be given for this row
-  std::optional<double> paper_max_abs_error_rad, paper_rms_error_rad;  ///< the paper's table (section IV); empty where none
+  std::optional<double> paper_max_abs_error_rad,
+      paper_rms_error_rad;  ///< the paper's table (section IV); empty where none
 };
 
 /// The rows, in output order: per disturbance (constant, sine, sawtooth, square), PD, PDAFC 0.13, 0.15,

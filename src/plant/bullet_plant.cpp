@@ -82,7 +82,8 @@ void BulletPlant::Step(const PlantInput& in, double dt_s) {
 
   world_->world.stepSimulation(dt_s, 0, dt_s);
 
-  // Locked translation: put the centre of mass back; rotation is untouched (never setLinearFactor: it would also scale every off-centre torque).
+  // Locked translation: put the centre of mass back; rotation is untouched (never setLinearFactor: it would also scale
+  // every off-centre torque).
   if (translation_ == Translation::kLocked) {
     // Only the origin changes, so the world inertia tensor stays valid.
     btTransform tr = body.getWorldTransform();

@@ -25,7 +25,8 @@ const std::vector<std::string>& LoadedPlugins() { return Loaded(); }
 
 std::string LoadPlugin(const std::string& path, const std::string& source) {
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw InputError(fmt::format("error: {}: {}: no such plug-in file", source, path));
+  if (!fs::is_regular_file(path, ec))
+    throw InputError(fmt::format("error: {}: {}: no such plug-in file", source, path));
   const std::string absolute = fs::weakly_canonical(fs::absolute(path), ec).string();
   if (std::find(Loaded().begin(), Loaded().end(), absolute) != Loaded().end()) return absolute;
 
@@ -40,23 +41,26 @@ std::string LoadPlugin(const std::string& path, const std::string& source) {
   const auto reg = reinterpret_cast<RegisterFn>(::dlsym(lib, "xquad_plugin_register"));
   if (abi == nullptr || reg == nullptr) {
     ::dlclose(lib);
-    throw InputError(fmt::format("error: {}: {}: not an xquad plug-in (no xquad_plugin_register entry point; define "
-                                 "it with XQUAD_PLUGIN from scenario/plugin.h)",
-                                 source, path));
+    throw InputError(
+        fmt::format("error: {}: {}: not an xquad plug-in (no xquad_plugin_register entry point; define "
+                    "it with XQUAD_PLUGIN from scenario/plugin.h)",
+                    source, path));
   }
   using LayoutFn = unsigned long long (*)();
   const auto layout = reinterpret_cast<LayoutFn>(::dlsym(lib, "xquad_plugin_layout"));
   if (const int v = abi(); v != kPluginAbiVersion) {
     ::dlclose(lib);
-    throw InputError(fmt::format("error: {}: {}: built for plug-in ABI {}, this xquad has ABI {}: rebuild it against "
-                                 "this xquad's package",
-                                 source, path, v, kPluginAbiVersion));
+    throw InputError(
+        fmt::format("error: {}: {}: built for plug-in ABI {}, this xquad has ABI {}: rebuild it against "
+                    "this xquad's package",
+                    source, path, v, kPluginAbiVersion));
   }
   if (layout == nullptr || layout() != kPluginLayout) {
     ::dlclose(lib);
-    throw InputError(fmt::format("error: {}: {}: built against other sizes of xquad's interfaces (same ABI number): "
-                                 "rebuild it against this xquad's package",
-                                 source, path));
+    throw InputError(
+        fmt::format("error: {}: {}: built against other sizes of xquad's interfaces (same ABI number): "
+                    "rebuild it against this xquad's package",
+                    source, path));
   }
   PluginRegistrar r;
   reg(r);
@@ -66,7 +70,8 @@ std::string LoadPlugin(const std::string& path, const std::string& source) {
     const bool twice = std::any_of(r.controllers_.begin(), r.controllers_.begin() + static_cast<long>(i),
                                    [&](const ControllerRow& o) { return std::string(o.type) == row.type; });
     if (twice || FindControllerType(row.type) != nullptr) {
-      throw InputError(fmt::format("error: {}: {}: controller type '{}' is already registered", source, path, row.type));
+      throw InputError(
+          fmt::format("error: {}: {}: controller type '{}' is already registered", source, path, row.type));
     }
   }
   for (size_t i = 0; i < r.disturbances_.size(); ++i) {

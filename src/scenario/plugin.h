@@ -51,7 +51,7 @@ const std::vector<std::string>& LoadedPlugins();
 }  // namespace xquad
 
 /// Defines a plug-in's entry points; the body receives `xquad::PluginRegistrar& registrar_name`.
-#define XQUAD_PLUGIN(registrar_name)                                                            \
-  extern "C" int xquad_plugin_abi_version() { return xquad::kPluginAbiVersion; }              \
-  extern "C" unsigned long long xquad_plugin_layout() { return xquad::kPluginLayout; }        \
+#define XQUAD_PLUGIN(registrar_name)                                                   \
+  extern "C" int xquad_plugin_abi_version() { return xquad::kPluginAbiVersion; }       \
+  extern "C" unsigned long long xquad_plugin_layout() { return xquad::kPluginLayout; } \
   extern "C" void xquad_plugin_register(xquad::PluginRegistrar& registrar_name)

@@ -96,9 +96,9 @@ void ValidateRotors(const Airframe& a, const Decoder& d) {
   const char* const kRowNames[] = {"thrust", "roll torque", "pitch torque", "yaw torque"};
   for (int row = 0; row < 4; ++row) {
     if (A.row(row).cwiseAbs().maxCoeff() == 0.0) {
-      d.Fail(a.rotors.empty() ? "model.layout" : "model.rotors",
-             fmt::format("these {} rotors cannot produce any {} (the allocation has rank < 4)", A.cols(),
-                         kRowNames[row]));
+      d.Fail(
+          a.rotors.empty() ? "model.layout" : "model.rotors",
+          fmt::format("these {} rotors cannot produce any {} (the allocation has rank < 4)", A.cols(), kRowNames[row]));
     }
   }
   const Eigen::Matrix4d AAt = A * A.transpose();

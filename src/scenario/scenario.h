@@ -97,8 +97,8 @@ struct DisturbanceSpec {
 
 struct Scenario {
   std::string name = "default";
-  double duration_s = 15.0;  ///< simulated time [s]
-  std::uint64_t seed = 0;    ///< seeds every random number of the run
+  double duration_s = 15.0;          ///< simulated time [s]
+  std::uint64_t seed = 0;            ///< seeds every random number of the run
   std::vector<std::string> plugins;  ///< plug-in libraries loaded before decoding (absolute once loaded)
   PhysicsConfig physics;
   Airframe model;

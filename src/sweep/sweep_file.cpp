@@ -12,9 +12,9 @@
 #include <utility>
 
 #include "config/data_dir.h"
-#include "io/csv.h"
 #include "config/input_error.h"
 #include "config/suggest.h"
+#include "io/csv.h"
 
 namespace xquad {
 namespace {
