@@ -17,11 +17,6 @@ SampleStore::~SampleStore() {
   if (file_ != nullptr) std::fclose(file_);
 }
 
-void SampleStore::Append(double v) {
-  if (used_ == block_.size()) Spill();
-  block_[used_++] = v;
-}
-
 void SampleStore::Spill() {
   if (file_ == nullptr) {
     file_ = std::tmpfile();  // removed by the system when closed, or when the process ends
@@ -50,17 +45,6 @@ AxisMetricsAccumulator::AxisMetricsAccumulator(double dt_s, double band_rad, siz
       // One second of samples and the one at its start; the tail of a shorter run (10%) is shorter still.
       ring_(static_cast<size_t>(std::llround(1.0 / dt_s)) + 1),
       samples_(block_samples) {}
-
-void AxisMetricsAccumulator::Add(double e) {
-  max_abs_ = std::max(max_abs_, std::abs(e));
-  sum_sq_ += e * e;
-  sum_abs_ += std::abs(e);
-  sum_k_abs_ += static_cast<double>(n_) * std::abs(e);
-  if (std::abs(e) > band_rad_) last_outside_band_ = n_;
-  ring_[static_cast<size_t>(n_ % static_cast<long long>(ring_.size()))] = e;
-  samples_.Append(e);
-  ++n_;
-}
 
 AxisMetrics AxisMetricsAccumulator::Finish() {
   AxisMetrics m;

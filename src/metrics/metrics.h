@@ -4,6 +4,8 @@
 // mean comes from a ring buffer summed in time order, and settling_to_final_s (which needs e_final and max|e|,
 // known only at the end) reads the samples back from a spill file once the in-memory block is full.
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <vector>
@@ -69,11 +71,30 @@ class AxisMetricsAccumulator {
   double sum_k_abs_ = 0.0;            // Σ k·|e|
   long long last_outside_band_ = -1;  // index of the last |e| > band
   std::vector<double> ring_;          // the last second of samples (at least), oldest overwritten
+  size_t ring_next_ = 0;              // where sample n_ goes: n_ % ring_.size()
   SampleStore samples_;
 };
 
 /// Metrics of the error samples e[k] at t = k dt_s (the same numbers as an accumulator fed them in order).
 AxisMetrics ComputeAxisMetrics(const std::vector<double>& e_rad, double dt_s, double band_rad);
+
+// Inline: three calls every physics step.
+inline void SampleStore::Append(double v) {
+  if (used_ == block_.size()) Spill();
+  block_[used_++] = v;
+}
+
+inline void AxisMetricsAccumulator::Add(double e) {
+  max_abs_ = std::max(max_abs_, std::abs(e));
+  sum_sq_ += e * e;
+  sum_abs_ += std::abs(e);
+  sum_k_abs_ += static_cast<double>(n_) * std::abs(e);
+  if (std::abs(e) > band_rad_) last_outside_band_ = n_;
+  ring_[ring_next_] = e;  // ring_[k % size] holds sample k; a wrapping index, not a division per sample
+  if (++ring_next_ == ring_.size()) ring_next_ = 0;
+  samples_.Append(e);
+  ++n_;
+}
 
 template <class Pred>
 long long SampleStore::FindLast(Pred&& pred) {

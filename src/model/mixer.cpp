@@ -21,9 +21,11 @@ AllocationMatrix Allocation(const Airframe& a) {
 
 Wrench Allocate(const AllocationMatrix& allocation, const RotorSpeeds& w_radps) {
   // Summed in rotor order, row by row (the same bits as Eigen's fixed 4×4 product for four rotors).
+  double w_sq[kMaxRotors];  // w_i² once, not once per row
+  for (int i = 0; i < w_radps.count; ++i) w_sq[i] = w_radps[i] * w_radps[i];
   double v[4] = {0.0, 0.0, 0.0, 0.0};
-  for (int row = 0; row < 4; ++row) {
-    for (int i = 0; i < w_radps.count; ++i) v[row] += allocation(row, i) * (w_radps[i] * w_radps[i]);
+  for (int i = 0; i < w_radps.count; ++i) {
+    for (int row = 0; row < 4; ++row) v[row] += allocation(row, i) * w_sq[i];
   }
   return {v[0], Eigen::Vector3d(v[1], v[2], v[3])};
 }

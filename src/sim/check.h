@@ -2,6 +2,7 @@
 // Pipeline stage 6, check: divergence — a non-finite state, a body rate above 1000 rad/s, or a step that
 // would turn the body by π/4 or more (Bullet caps a step's rotation there, silently).
 
+#include <cmath>
 #include <optional>
 #include <string>
 
@@ -13,7 +14,22 @@ namespace xquad {
 /// A body rate above this is divergence [rad/s].
 inline constexpr double kDivergedRateRadps = 1000.0;
 
-/// Why the state at t_s has diverged, or nothing when it has not.
-std::optional<std::string> CheckDivergence(const RigidState& x, const Euler& att, double t_s, double dt_s);
+/// Bullet caps a step's rotation at π/4 (ANGULAR_MOTION_THRESHOLD); no plant's step means much beyond it [rad].
+inline constexpr double kMaxRotationPerStepRad = M_PI / 4.0;
+
+/// Whether the state is sound for a step of dt_s: finite, no rate above the limit, the step fine enough.
+inline bool StateHolds(const RigidState& x, double dt_s) {
+  return x.p_WB_W.allFinite() && x.v_WB_W.allFinite() && x.q_WB.coeffs().allFinite() && x.w_WB_B.allFinite() &&
+         x.w_WB_B.cwiseAbs().maxCoeff() <= kDivergedRateRadps && x.w_WB_B.norm() * dt_s < kMaxRotationPerStepRad;
+}
+
+/// What is wrong with a state that does not hold, at t_s.
+std::string DivergenceMessage(const RigidState& x, const Euler& att, double t_s, double dt_s);
+
+/// Why the state at t_s has diverged, or nothing when it has not (inline: the test runs every step).
+inline std::optional<std::string> CheckDivergence(const RigidState& x, const Euler& att, double t_s, double dt_s) {
+  if (StateHolds(x, dt_s)) return std::nullopt;
+  return DivergenceMessage(x, att, t_s, dt_s);
+}
 
 }  // namespace xquad

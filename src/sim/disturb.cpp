@@ -58,6 +58,7 @@ void Disturbances::JoinBodies(Plant* plant) {
 }
 
 void Disturbances::ReadBodies(const Plant& plant) {
+  if (body_states_.empty()) return;  // the common case: no entry joins a body
   size_t next_body = 0;
   for (int b : body_of_) {
     if (b >= 0) body_states_[next_body++] = plant.body_state(b);

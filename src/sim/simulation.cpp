@@ -119,11 +119,16 @@ RunResult Simulate(const Scenario& s, LogSink* sink, const std::atomic<int>* sto
   // Commands reach the motors controller.delay_s later; before the first one arrives they hold hover.
   CommandDelay delay(DelaySteps(s), input.w_radps);
   result.delay_steps = delay.steps();
-  ControlOutput u;
+  // The latest command: the controller's own output, read in place (a copy per step costs more than the PD law).
+  const ControlOutput idle;
+  const ControlOutput* u = &idle;
   ControlInput ci;
   ci.dt_s = static_cast<double>(control_period) * dt;
   LogRow row;
   double yaw_from_start_rad = 0.0, yaw_last_rad = 0.0;
+  // Countdowns to the next control update and the next logged row (a division per step costs more than them).
+  long long to_control = 0, to_log = 0;
+  const bool logs = sink != nullptr;
   long long k = 0;
   for (;; ++k) {
     const double t = static_cast<double>(k) * dt;
@@ -134,18 +139,24 @@ RunResult Simulate(const Scenario& s, LogSink* sink, const std::atomic<int>* sto
 
     // Sense and control. input.w_radps still holds the speeds applied over the previous step. No update at the
     // final sample: no step follows it, so its row repeats the last applied speeds.
-    if (k % control_period == 0 && k < n_steps) {
+    const bool control_now = to_control == 0;
+    to_control = control_now ? control_period - 1 : to_control - 1;
+    if (control_now && k < n_steps) {
       ci.t_s = t;
       ci.measured = sensors.Measure(x, att);
       ci.reference = ref;
       ci.w_applied_prev_radps = input.w_radps;
-      u = controller->Update(ci);
+      u = &controller->Update(ci);
     }
     // Actuate, then disturb: the loads of this step, and the torque they make about the centre of mass.
-    actuators.Apply(delay.Push(u.w_radps), &input.w_radps);
+    actuators.Apply(delay.Push(u->w_radps), &input.w_radps);
     disturbances.ReadBodies(*plant);
     disturbances.Apply({t, dt, &x, R_WB, &input.w_radps, &mass}, &input.loads, v + col.disturbance);
-    const Eigen::Vector3d tau_dist_B = LoadTorque_B(input.loads, R_WB);
+    const bool log_now = logs && to_log == 0;
+    if (logs) to_log = log_now ? s.output.log_every - 1 : to_log - 1;
+    // Their torque about the centre of mass, only where it is read: the logged row, an estimate's error.
+    const Eigen::Vector3d tau_dist_B =
+        log_now || estimates ? LoadTorque_B(input.loads, R_WB) : Eigen::Vector3d::Zero().eval();
 
     // Record: true errors for the metrics, the row for the log.
     m_roll.Add(ref.attitude.roll_rad - att.roll_rad);
@@ -160,7 +171,7 @@ RunResult Simulate(const Scenario& s, LogSink* sink, const std::atomic<int>* sto
       pos_max_m = std::max(pos_max_m, d_m);
       pos_sq += d_m * d_m;
     }
-    if (sink != nullptr && k % s.output.log_every == 0) {
+    if (log_now) {
       double* st = v + col.state;
       st[0] = t;
       st[1] = att.roll_rad;
@@ -170,11 +181,11 @@ RunResult Simulate(const Scenario& s, LogSink* sink, const std::atomic<int>* sto
       for (int i = 0; i < 3; ++i) st[7 + i] = x.p_WB_W[i];
       for (int i = 0; i < rotor_count; ++i) v[col.rotors + i] = input.w_radps[i];
       double* cmd = v + col.command;
-      cmd[0] = u.cmd.u1_N;
-      for (int i = 0; i < 3; ++i) cmd[1 + i] = u.cmd.tau_B[i];
+      cmd[0] = u->cmd.u1_N;
+      for (int i = 0; i < 3; ++i) cmd[1 + i] = u->cmd.tau_B[i];
       for (int i = 0; i < 3; ++i) cmd[4 + i] = tau_dist_B[i];
-      cmd[7] = u.saturated ? 1.0 : 0.0;
-      for (int i = 0; i < col.signal_count; ++i) v[col.signals + i] = u.signal[static_cast<size_t>(i)];
+      cmd[7] = u->saturated ? 1.0 : 0.0;
+      for (int i = 0; i < col.signal_count; ++i) v[col.signals + i] = u->signal[static_cast<size_t>(i)];
       row.t_s = t;
       row.attitude = att;
       row.w_WB_B = x.w_WB_B;
@@ -198,9 +209,9 @@ RunResult Simulate(const Scenario& s, LogSink* sink, const std::atomic<int>* sto
     }
     // Per-step statistics count the steps taken: the final sample has no step (and no fresh command).
     for (double w : input.w_radps) rotor_dev_sq += (w - result.hover_speed_radps) * (w - result.hover_speed_radps);
-    if (u.saturated) ++result.saturated_steps;
+    if (u->saturated) ++result.saturated_steps;
     tau_sq += Allocate(allocation, input.w_radps).tau_B.cwiseAbs2();
-    if (estimates) tau_est_err_sq += (u.tau_est_B - tau_dist_B.head<2>()).cwiseAbs2();
+    if (estimates) tau_est_err_sq += (u->tau_est_B - tau_dist_B.head<2>()).cwiseAbs2();
 
     // Step the plant; a disturbance may then change the body's mass properties for the next step.
     plant->Step(input, dt);
