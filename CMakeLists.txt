@@ -182,10 +182,12 @@ pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
 xquad_layer(render FOLDERS render
             SOURCES render/renderer.cpp        # the OSMesa context and the 3-D drawing of a pose
-                    render/gl_shapes.cpp       # boxes, tubes, arrows, discs; the colours
+                    render/gl_shapes.cpp       # boxes, tubes, spheres, arrows, discs; the colours
                     render/camera.cpp          # chase, fixed, top and side cameras
                     render/hud.cpp             # the HUD's bars, the error strip, the HUD's text
                     render/font_atlas.cpp      # DejaVu Sans through fontconfig, glyphs rasterised once (FreeType)
+                    render/utf8.cpp            # UTF-8 decoding of the HUD's text
+                    render/hud_text.cpp        # what the HUD's text says for a logged row
                     render/png.cpp             # PNG files
                     render/ffmpeg_pipe.cpp     # raw RGB frames to ffmpeg
                     render/frame_sequence.cpp  # frame times and what each frame shows beside the airframe

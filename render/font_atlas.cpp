@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "config/input_error.h"
+#include "render/utf8.h"
 
 namespace xquad {
 
@@ -18,16 +19,6 @@ namespace {
 constexpr const char* kFamily = "DejaVu Sans";
 constexpr const char* kInstallHint = "Debian: apt-get install fonts-dejavu-core";
 constexpr char32_t kDegree = 0xB0;
-
-// The next code point of `s` from `*i` (UTF-8; a malformed byte is returned as U+FFFD and skipped).
-char32_t NextCodePoint(std::string_view s, size_t* i) {
-  const auto b = static_cast<unsigned char>(s[(*i)++]);
-  if (b < 0x80) return b;
-  if ((b & 0xE0) == 0xC0 && *i < s.size() && (static_cast<unsigned char>(s[*i]) & 0xC0) == 0x80) {
-    return static_cast<char32_t>(((b & 0x1F) << 6) | (static_cast<unsigned char>(s[(*i)++]) & 0x3F));
-  }
-  return 0xFFFD;
-}
 
 }  // namespace
 

@@ -29,7 +29,8 @@ class FontAtlas {
   FontAtlas(const std::string& font_path, int pixel_size);
 
   /// Blends `utf8` into `img` with its baseline at row `baseline_y`, starting at column `x` [px]; characters the
-  /// atlas lacks are drawn as '?'. Returns the x after the last character.
+  /// atlas lacks, and U+FFFD for each ill-formed part of `utf8` (NextCodePoint), are drawn as '?'. Returns the x
+  /// after the last character.
   int Draw(Image* img, int x, int baseline_y, std::string_view utf8, TextColor color) const;
   /// How wide `utf8` would be drawn [px].
   int Width(std::string_view utf8) const;

@@ -1,15 +1,14 @@
 #include "render/frame_sequence.h"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <cmath>
+
+#include "render/hud_text.h"
 
 namespace xquad {
 
 namespace {
 
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 constexpr size_t kStripColumns = 800;  // samples kept per line: each column's extremes, so no peak is lost
 constexpr size_t kMaxTrailPoints = 1200;
 
@@ -44,11 +43,6 @@ void Decimate(const std::vector<double>& t, const std::vector<double>& v, std::v
     }
     i = j;
   }
-}
-
-std::string Angle(const char* name, double rad) {
-  if (std::abs(rad) < 5e-4) rad = 0.0;  // no "-0.000": below half the last digit shown
-  return fmt::format("{:<5} {:+.3f} rad ({:+.1f}\u00b0)", name, rad, rad * kRadToDeg);
 }
 
 }  // namespace
@@ -120,26 +114,10 @@ Image FrameSequence::Draw(Renderer* renderer, size_t k, const FrameStyle& style)
   if (!style.hud) return renderer->Render(log.scene, pose, style.camera, x);
 
   const double t = log.t_s[row];
-  x.text_left = {fmt::format("t = {:.2f} s", t), Angle("roll", pose.attitude.roll_rad),
-                 Angle("pitch", pose.attitude.pitch_rad), Angle("yaw", pose.attitude.yaw_rad)};
-  if (log.scene.has_point_force)
-    x.text_left.push_back(fmt::format("Dis   {:+.3f} N", std::abs(pose.dist_N) < 5e-4 ? 0.0 : pose.dist_N));
-  if (log.scene.has_wind) {
-    const Eigen::Vector3d& w = pose.wind_W_mps;
-    x.text_left.push_back(fmt::format("wind  {:.2f} m/s ({:+.1f}, {:+.1f}, {:+.1f})", w.norm(), w.x(), w.y(), w.z()));
-  }
-  if (log.scene.has_payload) x.text_left.push_back(fmt::format("payload {:.3f} kg", pose.payload_kg));
-  x.text_right = {log.controller, log.plant + " plant",
-                  fmt::format("x y z  {:+.2f} {:+.2f} {:+.2f} m", pose.p_W.x(), pose.p_W.y(), pose.p_W.z())};
-  if (ghost_pose != nullptr) {
-    x.text_right.push_back(fmt::format("ghost (purple): {}, {} plant", ghost_.log->controller, ghost_.log->plant));
-  }
-  std::string scale;
-  if (log.scene.has_point_force) scale = fmt::format("force arrow {:g} m per N", log.scene.arrow_m_per_N);
-  if (log.scene.has_wind) {
-    scale += fmt::format("{}wind arrow {:g} m per m/s", scale.empty() ? "" : ", ", log.scene.wind_m_per_mps);
-  }
-  x.text_bottom = scale;
+  HudText text = HudTextOf(log, row, ghost_pose != nullptr ? ghost_.log : nullptr);
+  x.text_left = std::move(text.left);
+  x.text_right = std::move(text.right);
+  x.text_bottom = std::move(text.bottom);
 
   // The strip: each run's roll and pitch error up to this frame's time.
   const auto upto = [t](const std::vector<double>& ts) {

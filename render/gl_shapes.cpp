@@ -43,6 +43,7 @@ void DrawBar(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Ve
 }
 
 void DrawTube(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius, bool cone) {
+  if ((b - a).norm() < 1e-9) return;  // no axis to draw around
   const Eigen::Vector3d axis = (b - a).normalized();
   Eigen::Vector3d e1, e2;
   Perpendiculars(axis, &e1, &e2);
@@ -64,6 +65,24 @@ void DrawTube(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius,
     Vertex(a + radius * (std::cos(ang) * e1 + std::sin(ang) * e2));
   }
   glEnd();
+}
+
+void DrawSphere(const Eigen::Vector3d& center, double radius) {
+  constexpr int kStacks = 12, kSlices = 20;
+  for (int i = 0; i < kStacks; ++i) {
+    const double lat0 = kPi * (-0.5 + static_cast<double>(i) / kStacks);
+    const double lat1 = kPi * (-0.5 + static_cast<double>(i + 1) / kStacks);
+    glBegin(GL_TRIANGLE_STRIP);
+    for (int k = 0; k <= kSlices; ++k) {
+      const double lon = 2.0 * kPi * k / kSlices;
+      for (double lat : {lat1, lat0}) {
+        const Eigen::Vector3d n(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat));
+        Normal(n);
+        Vertex(center + radius * n);
+      }
+    }
+    glEnd();
+  }
 }
 
 void DrawArrow(const Eigen::Vector3d& tail, const Eigen::Vector3d& head, double radius) {

@@ -27,8 +27,10 @@ void Normal(const Eigen::Vector3d& n);
 /// A box from `a` to `b` (its long axis), `width` across and `height` along `up` [m].
 void DrawBar(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& up, double width,
              double height);
-/// A cylinder from `a` to `b`, or a cone with its tip at `b` when `cone` [m].
+/// A cylinder from `a` to `b`, or a cone with its tip at `b` when `cone` [m]; nothing when they coincide.
 void DrawTube(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius, bool cone);
+/// A sphere of `radius` at `center` [m].
+void DrawSphere(const Eigen::Vector3d& center, double radius);
 /// An arrow from `tail` to `head` (shaft of `radius`, a cone at the head) [m]; nothing when shorter than 1 mm.
 void DrawArrow(const Eigen::Vector3d& tail, const Eigen::Vector3d& head, double radius);
 /// A flat disc in the x-y plane of the current frame at `center`, filled at `fill_alpha` and with a solid rim.

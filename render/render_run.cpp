@@ -12,6 +12,8 @@
 #include "io/output_dir.h"
 #include "io/progress.h"
 #include "render/ffmpeg_pipe.h"
+#include "render/font_atlas.h"
+#include "render/hud.h"
 #include "render/png.h"
 
 namespace xquad {
@@ -32,7 +34,7 @@ RunLog LoadGhost(const std::string& dir) {
 
 }  // namespace
 
-bool RenderRun(const RenderOptions& opt, const std::atomic<int>* stop) {
+std::string CheckRenderSetup(const RenderOptions& opt) {
   if (!(opt.fps > 0.0) || !std::isfinite(opt.fps) || opt.fps > 1000.0) {
     throw InputError(fmt::format("error: --fps: {}: must be above 0 and at most 1000", opt.fps));
   }
@@ -44,9 +46,23 @@ bool RenderRun(const RenderOptions& opt, const std::atomic<int>* stop) {
   check_size("--width", opt.width);
   check_size("--height", opt.height);
   if (opt.png_every < 0) throw InputError(fmt::format("error: --png-every: {}: must be 1 or more", opt.png_every));
+  if (opt.hud) {
+    const FontAtlas font(FindHudFont(), HudFontPixels(opt.height));  // found, and FreeType reads it
+  }
+  // Without ffmpeg there is no video: fail before writing anything (no PNG-only half result).
+  std::string ffmpeg = FindFfmpeg();
+  if (ffmpeg.empty()) {
+    throw EnvironmentError(
+        "ffmpeg: not found on PATH; `xquad render` pipes frames to it for video.mp4 (Debian: apt-get install ffmpeg)");
+  }
+  return ffmpeg;
+}
+
+bool RenderRun(const RenderOptions& opt, const std::atomic<int>* stop) {
+  const std::string ffmpeg = CheckRenderSetup(opt);
   const int png_every = opt.png_every > 0 ? opt.png_every : std::max(1, static_cast<int>(std::lround(opt.fps)));
 
-  // Before the output folder: a missing HUD font leaves nothing behind.
+  // Before the output folder: nothing is left behind when OSMesa fails.
   Renderer renderer(opt.width, opt.height, opt.hud);
   const FrameStyle style{opt.camera, opt.hud};
   // The run is drawn from its staged copy, so that what is swapped in is what was drawn.
@@ -75,13 +91,6 @@ bool RenderRun(const RenderOptions& opt, const std::atomic<int>* stop) {
     throw InputError(fmt::format("error: {}: no frame time k/{} inside the logged span",
                                  (fs::path(opt.run_dir) / "timeseries.csv").string(), opt.fps));
   }
-  // Without ffmpeg there is no video: fail before writing anything (no PNG-only half result).
-  const std::string ffmpeg = FindFfmpeg();
-  if (ffmpeg.empty()) {
-    throw EnvironmentError(
-        "ffmpeg: not found on PATH; `xquad render` pipes frames to it for video.mp4 (Debian: apt-get install ffmpeg)");
-  }
-
   fs::create_directory(out.Staged("frames"));
   FfmpegPipe video(ffmpeg, out.Staged("video.mp4"), opt.width, opt.height, opt.fps);
   Progress progress("render " + opt.run_dir, static_cast<long long>(frames.size()), "frames", true);

@@ -32,7 +32,8 @@ constexpr Rgb kRearArm{0.28f, 0.28f, 0.32f};
 constexpr Rgb kCcwRotor{0.10f, 0.40f, 0.95f};  // counter-clockwise rotors (x4: 1 and 3)
 constexpr Rgb kCwRotor{0.10f, 0.72f, 0.25f};   // clockwise rotors (x4: 2 and 4)
 constexpr Rgb kTrail{0.15f, 0.15f, 0.20f};
-constexpr Rgb kPayload{0.45f, 0.30f, 0.15f};
+constexpr Rgb kPayload{0.45f, 0.30f, 0.15f};  // a payload's box and a slung load's sphere
+constexpr Rgb kRod{0.25f, 0.25f, 0.28f};
 constexpr float kGhostAlpha = 0.55f;
 
 // A ground grid of `half_m` around the point below `center_W`, its lines fixed in the world (every 0.25 m times
@@ -153,6 +154,19 @@ void DrawAirframe(const RenderScene& scene, const RenderPose& pose, bool ghost) 
   glPopMatrix();
 }
 
+// A slung load: its rod from the joint on the airframe to the sphere's centre, and the sphere.
+void DrawSlung(const RenderScene& scene, const RenderPose& pose, bool ghost) {
+  const Eigen::Matrix3d R_WB = QuaternionFromEuler(pose.attitude).toRotationMatrix();
+  const Eigen::Vector3d p_BA_B(scene.slung_attach_m[0], scene.slung_attach_m[1], scene.slung_attach_m[2]);
+  const Eigen::Vector3d joint_W = pose.p_W + R_WB * p_BA_B, sphere_W = pose.p_W + pose.p_BS_W;
+  const auto paint = [&](const Rgb& c) { Color(ghost ? kPurple : c, ghost ? kGhostAlpha : 1.0f); };
+  glEnable(GL_LIGHTING);
+  paint(kRod);
+  DrawTube(joint_W, sphere_W, 0.004, false);
+  paint(kPayload);
+  DrawSphere(sphere_W, scene.slung_radius_m);
+}
+
 // The disturbance: an arrow along the force whose head touches the point it acts on, and the point itself.
 void DrawDisturbance(const RenderScene& scene, const RenderPose& pose, const Eigen::Matrix3d& R_WB) {
   const Eigen::Vector3d point_W = pose.p_W + R_WB * Eigen::Vector3d(scene.offset_m[0], scene.offset_m[1], 0.02);
@@ -175,6 +189,25 @@ void DrawWind(const RenderScene& scene, const RenderPose& pose) {
 }
 
 }  // namespace
+
+CameraAim AimOf(const RenderScene& scene, const RenderPose& pose, const FrameExtras& extras) {
+  // At its usual distance the view is about 1 m across: `zoom` keeps a ghost inside ~60% of it.
+  CameraAim aim{pose.p_W, 1.0};
+  if (extras.frame_both && extras.ghost_pose != nullptr) {
+    aim.target_W = 0.5 * (pose.p_W + extras.ghost_pose->p_W);
+    aim.zoom = std::max(1.0, (pose.p_W - extras.ghost_pose->p_W).norm() / 0.6);
+  }
+  const double reach_m = std::max(
+      scene.has_slung ? scene.slung_reach_m : 0.0,
+      extras.ghost_scene != nullptr && extras.ghost_scene->has_slung ? extras.ghost_scene->slung_reach_m : 0.0);
+  // A slung load: its reach inside ~40% of the view, the aim lowered by 0.3 of it, which centres airframe and
+  // sphere in a chase view from above (the nearer airframe looks the larger) and keeps the airframe clear of the HUD.
+  if (reach_m > 0.0) {
+    aim.target_W.z() -= 0.3 * reach_m;
+    aim.zoom = std::max(aim.zoom, reach_m / 0.4);
+  }
+  return aim;
+}
 
 struct Renderer::Context {
   OSMesaContext osmesa = nullptr;
@@ -224,14 +257,9 @@ Image Renderer::Render(const RenderScene& scene, const RenderPose& pose, CameraV
   glShadeModel(GL_SMOOTH);
   glLineWidth(static_cast<float>(kSupersample));
 
-  // A following camera aims at the airframe, or between it and its ghost, backing off as they part: at its
-  // usual distance the view is about 1 m across, so `zoom` keeps both inside ~60% of it.
-  Eigen::Vector3d target_W = pose.p_W;
-  double zoom = 1.0;
-  if (extras.frame_both && extras.ghost_pose != nullptr) {
-    target_W = 0.5 * (pose.p_W + extras.ghost_pose->p_W);
-    zoom = std::max(1.0, (pose.p_W - extras.ghost_pose->p_W).norm() / 0.6);
-  }
+  const CameraAim aim = AimOf(scene, pose, extras);
+  const Eigen::Vector3d& target_W = aim.target_W;
+  const double zoom = aim.zoom;
   const CameraMatrices cam = CameraFor(view, target_W, static_cast<double>(width_) / view_h, zoom);
   glMatrixMode(GL_PROJECTION);
   glLoadMatrixd(cam.projection.data());
@@ -261,9 +289,11 @@ Image Renderer::Render(const RenderScene& scene, const RenderPose& pose, CameraV
   if (scene.has_point_force) DrawDisturbance(scene, pose, R_WB);
   if (scene.has_wind) DrawWind(scene, pose);
   DrawAirframe(scene, pose, false);
+  if (scene.has_slung) DrawSlung(scene, pose, false);
   if (extras.ghost_scene != nullptr && extras.ghost_pose != nullptr) {
     glClear(GL_DEPTH_BUFFER_BIT);  // over the first run: hidden only by its own nearer parts
     DrawAirframe(*extras.ghost_scene, *extras.ghost_pose, true);
+    if (extras.ghost_scene->has_slung) DrawSlung(*extras.ghost_scene, *extras.ghost_pose, true);
   }
 
   if (extras.hud) {

@@ -42,6 +42,16 @@ struct FrameExtras {
   std::string strip_label;                    ///< the strip's title
 };
 
+/// Where a following camera aims [m, world] and how many times its usual distance back it stands (>= 1).
+struct CameraAim {
+  Eigen::Vector3d target_W;
+  double zoom;
+};
+
+/// The aim of a frame: the airframe; between it and its ghost, backing off as they part; with a slung load (of
+/// the run or its ghost), lower and farther back, so that airframe and sphere stay in view as it swings.
+CameraAim AimOf(const RenderScene& scene, const RenderPose& pose, const FrameExtras& extras);
+
 /// An OSMesa context with its colour and depth buffers, and the HUD's font. One per thread at a time.
 class Renderer {
  public:

@@ -53,6 +53,9 @@ set(XQUAD_TESTS
   run_warnings_test
   payload_test
   slung_test
+  run_log_test
+  utf8_test
+  hud_text_test
 )
 foreach(t ${XQUAD_TESTS})
   add_executable(${t} ${t}.cpp)
@@ -66,6 +69,8 @@ target_link_libraries(paper_reproduction_test PRIVATE xquad_cli)     # compares 
 target_link_libraries(bench_test PRIVATE xquad_bench xquad_render)   # MeasureBench, RunBench (render_fps draws)
 target_link_libraries(render_test PRIVATE xquad_render)              # Renderer, PNG, frame timing
 target_link_libraries(frame_sequence_test PRIVATE xquad_render)      # what a frame shows beside the airframe
+target_link_libraries(utf8_test PRIVATE xquad_render)                # the HUD's UTF-8 decoder
+target_link_libraries(hud_text_test PRIVATE xquad_render)            # the HUD's text for a logged row
 
 # Golden outputs of the paper's runs, through the binary itself (tests/golden_test.cpp says how to refresh).
 add_executable(golden_test golden_test.cpp)
@@ -174,8 +179,10 @@ add_test(NAME cli.render_smoke
 add_test(NAME slurm.array_sweep_merges_to_the_unsharded_bytes
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:xquad> ${PROJECT_SOURCE_DIR})
 set_tests_properties(slurm.array_sweep_merges_to_the_unsharded_bytes PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
-# `xquad render`'s own errors and messages: --ghost, --camera, a missing font, progress and Ctrl-C.
-foreach(check ghost_bad_input_exits_2 bad_camera_exits_2 missing_font_exits_74 progress_and_interrupt)
+# `xquad render`'s own errors and messages: --ghost, --camera, a missing font, progress and Ctrl-C; `xquad run
+# --render` checking the font and ffmpeg before the run.
+foreach(check ghost_bad_input_exits_2 bad_camera_exits_2 missing_font_exits_74 progress_and_interrupt
+              run_render_checks_font_and_ffmpeg_first)
   add_test(NAME cli.render_${check}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_cli.sh ${check} $<TARGET_FILE:xquad> ${CMAKE_CURRENT_BINARY_DIR}/render_${check})
 endforeach()

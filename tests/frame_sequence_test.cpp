@@ -28,12 +28,12 @@ constexpr int kW = 200, kH = 160;
 // A run folder of the paper's sine case with `sets`, written as `xquad run` writes it, read back for drawing.
 class RunFolder {
  public:
-  explicit RunFolder(const std::vector<Override>& sets) {
+  explicit RunFolder(const std::vector<Override>& sets, const std::string& scenario = "paper/sine.yaml") {
     static int count = 0;
     dir_ = fs::temp_directory_path() /
            ("frame_sequence_test_" + std::to_string(::getpid()) + "_" + std::to_string(count++));
     fs::create_directories(dir_);
-    const Scenario s = LoadScenario(std::string(XQUAD_SOURCE_DIR) + "/scenarios/paper/sine.yaml", sets);
+    const Scenario s = LoadScenario(std::string(XQUAD_SOURCE_DIR) + "/scenarios/" + scenario, sets);
     CsvWriter csv((dir_ / "timeseries.csv").string());
     const RunResult r = Simulate(s, &csv);
     csv.Close();
@@ -100,6 +100,35 @@ TEST(FrameSequence, ChaseCameraKeepsADriftingAirframeInTheMiddleOfTheFrame) {
     EXPECT_NEAR(cy / static_cast<double>(all), kH / 2.0, 0.15 * kH);
     const long middle = Count(img, kW / 8, kH / 8, 7 * kW / 8, 7 * kH / 8, Saturated);
     EXPECT_GT(middle, 0.95 * static_cast<double>(all));
+  }
+}
+
+TEST(FrameSequence, ChaseCameraKeepsASlungLoadAndItsAirframeInView) {
+  const RunFolder run({{"duration_s", "4"}}, "payload/slung.yaml");
+  const RunLog& log = run.log();
+  ASSERT_TRUE(log.scene.has_slung);
+  const FrameSequence frames(log, nullptr, 4.0);  // a quarter of the 1.4 s swing apart
+  const auto brown = [](const uint8_t* p) {
+    return p[0] > p[1] + 10 && p[1] > p[2] + 8 && p[0] - p[2] > 25 && p[0] < 150;
+  };
+  Renderer r(kW, kH);
+  const double aspect = static_cast<double>(kW) / kH;
+  for (size_t k = 0; k < frames.size(); ++k) {
+    SCOPED_TRACE(k);
+    const RenderPose& pose = log.poses[frames.row(k)];
+    const CameraAim aim = AimOf(log.scene, pose, FrameExtras{});
+    const CameraMatrices cam = CameraFor(CameraView::kChase, aim.target_W, aspect, aim.zoom);
+    // The sphere 0.55 m below the airframe and the airframe both inside the middle 80% of the picture.
+    for (const Eigen::Vector3d& q : {Eigen::Vector3d(pose.p_W + pose.p_BS_W), pose.p_W}) {
+      double x = 0, y = 0;
+      ASSERT_TRUE(ProjectToPixel(cam, q, kW, kH, &x, &y));
+      EXPECT_GT(x, 0.1 * kW);
+      EXPECT_LT(x, 0.9 * kW);
+      EXPECT_GT(y, 0.1 * kH);
+      EXPECT_LT(y, 0.9 * kH);
+    }
+    const Image img = frames.Draw(&r, k, {CameraView::kChase, false});
+    EXPECT_GT(Count(img, 0, 0, kW, kH, brown), 3);  // the 2 cm sphere, about 2 px in radius here
   }
 }
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# `xquad render`'s own command-line behaviour: render_cli.sh CHECK XQUAD WORKDIR
+# `xquad render`'s own command-line behaviour, and `xquad run --render`'s: render_cli.sh CHECK XQUAD WORKDIR
 set -u
 check=$1 xquad=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
@@ -38,6 +38,17 @@ case "$check" in
     # Without the HUD no font is needed.
     XQUAD_FONT=/nonexistent/DejaVuSans.ttf "$xquad" render "$work/a" --fps 5 --width 64 --height 48 --no-hud 2>"$work/err" \
       || fail "--no-hud needed the font: $(cat "$work/err")"
+    ;;
+  run_render_checks_font_and_ffmpeg_first)
+    # `xquad run --render` without the HUD's font or without ffmpeg: exit 74 naming it, before the run (no folder).
+    XQUAD_FONT=/nonexistent/DejaVuSans.ttf "$xquad" run --render --set duration_s=0.2 --out "$work/r" -q 2>"$work/err"; rc=$?
+    [ $rc -eq 74 ] || fail "no font: exit $rc, want 74: $(cat "$work/err")"
+    grep -q "^error: font: /nonexistent/DejaVuSans.ttf: FreeType cannot read it" "$work/err" || fail "message: $(cat "$work/err")"
+    [ ! -e "$work/r" ] || fail "no font: the run was written: $(ls "$work/r")"
+    PATH=/nonexistent "$xquad" run --render --set duration_s=0.2 --out "$work/r" -q 2>"$work/err"; rc=$?
+    [ $rc -eq 74 ] || fail "no ffmpeg: exit $rc, want 74: $(cat "$work/err")"
+    grep -q "^error: ffmpeg: not found on PATH" "$work/err" || fail "message: $(cat "$work/err")"
+    [ ! -e "$work/r" ] || fail "no ffmpeg: the run was written: $(ls "$work/r")"
     ;;
   progress_and_interrupt)
     run --set duration_s=1 --out "$work/a"

@@ -1,5 +1,6 @@
 // The renderer and `xquad render`'s pieces, checked against geometry: same pose same pixels, the body where it
-// is, its front where its yaw says, PNG files that read back, and which logged row each video frame shows.
+// is, its front where its yaw says, a slung sphere where the log puts it, PNG files that read back, and which logged
+// row each video frame shows.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -10,14 +11,10 @@
 #include <string>
 
 #include "config/input_error.h"
-#include "io/csv.h"
-#include "io/summary.h"
 #include "model/airframe.h"
 #include "render/png.h"
 #include "render/render_run.h"
 #include "render/renderer.h"
-#include "scenario/scenario.h"
-#include "sim/simulation.h"
 
 namespace xquad {
 namespace {
@@ -182,6 +179,90 @@ TEST(RenderTest, Hex6DrawsThreeCounterClockwiseDiscsWhereX4DrawsTwo) {
   EXPECT_NEAR(ScreenAngleDeg(front, plus), 90.0, 3.0);
 }
 
+// A slung sphere's brown, lit from dark to bright; not the grey sky and ground, nor the airframe's colours.
+bool SphereBrown(int r, int g, int b) { return r > g + 10 && g > b + 8 && r - b > 25 && r < 150; }
+bool GhostPurple(int r, int g, int b) { return r > g + 40 && b > g + 40; }
+
+// A level airframe at the origin with a sphere of 4 cm hanging from a joint 5 cm below its centre.
+RenderScene SlungScene() {
+  RenderScene scene;
+  scene.has_point_force = false;  // no orange arrow near the sphere
+  scene.has_slung = true;
+  scene.slung_attach_m = {0.0, 0.0, -0.05};
+  scene.slung_radius_m = 0.04;
+  scene.slung_reach_m = 0.05 + 0.45 + 0.04;
+  scene.ground_z_m = -1.0;  // below the sphere, as the reader puts it
+  return scene;
+}
+
+// Pixels matching `pred` within `half` px of (x, y), and their centroid.
+template <class Pred>
+Centroid CentroidNear(const Image& img, double x, double y, int half, Pred pred) {
+  Centroid c;
+  for (int py = std::max(0, static_cast<int>(y) - half); py <= std::min(img.height - 1, static_cast<int>(y) + half);
+       ++py) {
+    for (int px = std::max(0, static_cast<int>(x) - half); px <= std::min(img.width - 1, static_cast<int>(x) + half);
+         ++px) {
+      const uint8_t* p = img.Pixel(px, py);
+      if (pred(p[0], p[1], p[2])) c.x += px, c.y += py, ++c.n;
+    }
+  }
+  if (c.n > 0) c.x /= static_cast<double>(c.n), c.y /= static_cast<double>(c.n);
+  return c;
+}
+
+TEST(RenderTest, SlungSphereIsDrawnWhereTheLogPutsIt) {
+  // The fixed camera does not follow: where a world point lands does not depend on the pose or the scene.
+  const CameraMatrices cam = CameraFor(CameraView::kFixed, Eigen::Vector3d::Zero(), static_cast<double>(kW) / kH);
+  const RenderScene scene = SlungScene();
+  RenderScene bare = scene;
+  bare.has_slung = false;
+  Renderer r(kW, kH);
+  for (const Eigen::Vector3d& p_BS_W : {Eigen::Vector3d(-0.25, -0.3, -0.3), Eigen::Vector3d(-0.2, 0.35, -0.25)}) {
+    SCOPED_TRACE(p_BS_W.transpose());
+    RenderPose pose = LevelAtOrigin();
+    pose.p_BS_W = p_BS_W;
+    double x = 0, y = 0;
+    ASSERT_TRUE(ProjectToPixel(cam, p_BS_W, kW, kH, &x, &y));
+    // The sphere is 1.7 m from the camera, whose focal length is 80 px / tan 20° = 220 px: about 5 px in radius.
+    const Image with = r.Render(scene, pose, CameraView::kFixed);
+    const Image without = r.Render(bare, pose, CameraView::kFixed);
+    const Centroid sphere = CentroidNear(with, x, y, 8, SphereBrown);
+    EXPECT_GT(sphere.n, 30);  // of the disc's ~80 px, those lit within the colour test
+    EXPECT_EQ(CentroidNear(without, x, y, 8, SphereBrown).n, 0);
+    // Centred on the projected centre to within a px or so (the lit side is brighter, not bigger): 2 px.
+    EXPECT_NEAR(sphere.x, x, 2.0);
+    EXPECT_NEAR(sphere.y, y, 2.0);
+    // The rod: darker than the ground where a point of it three quarters of the way down projects, clear of the
+    // airframe (it is about 1 px wide).
+    const Eigen::Vector3d point = 0.25 * Eigen::Vector3d(0.0, 0.0, -0.05) + 0.75 * p_BS_W;
+    ASSERT_TRUE(ProjectToPixel(cam, point, kW, kH, &x, &y));
+    const auto dark = [](int red, int green, int blue) { return red + green + blue < 3 * 150; };
+    EXPECT_GT(CentroidNear(with, x, y, 1, dark).n, 0);
+    EXPECT_EQ(CentroidNear(without, x, y, 1, dark).n, 0);
+  }
+}
+
+TEST(RenderTest, AGhostsSlungSphereIsPurple) {
+  RenderScene bare = SlungScene();
+  bare.has_slung = false;
+  const RenderScene ghost = SlungScene();
+  RenderPose pose = LevelAtOrigin();
+  pose.p_BS_W = Eigen::Vector3d(-0.25, -0.3, -0.3);
+  FrameExtras extras;
+  extras.ghost_scene = &ghost;
+  extras.ghost_pose = &pose;
+  double x = 0, y = 0;
+  ASSERT_TRUE(ProjectToPixel(CameraFor(CameraView::kFixed, Eigen::Vector3d::Zero(), static_cast<double>(kW) / kH),
+                             pose.p_BS_W, kW, kH, &x, &y));
+  Renderer r(kW, kH);
+  const Image with = r.Render(bare, pose, CameraView::kFixed, extras);
+  extras.ghost_scene = &bare;
+  const Image without = r.Render(bare, pose, CameraView::kFixed, extras);
+  EXPECT_GT(CentroidNear(with, x, y, 8, GhostPurple).n, 20);
+  EXPECT_EQ(CentroidNear(without, x, y, 8, GhostPurple).n, 0);
+}
+
 TEST(RenderTest, PngReadsBackWithTheSameSizeAndPixels) {
   Renderer r(kW, kH);
   RenderPose pose = LevelAtOrigin();
@@ -271,100 +352,6 @@ TEST_F(RenderRunTest, BadInputIsAnInputErrorNamingTheFile) {
   EXPECT_EQ(ErrorOf(opt).rfind("error: --width: ", 0), 0u);
   EXPECT_FALSE(fs::exists(dir_ / "video.mp4"));
   EXPECT_FALSE(fs::exists(dir_ / "frames"));
-}
-
-TEST_F(RenderRunTest, OldSummaryGivesTheX4LayoutFromTheArm) {
-  WriteSummary(R"({"scenario": {"model": {"arm_m": 0.3, "mass_kg": 1.05, "gravity_mps2": 9.81, "kt_Ns2": 3.122e-6},
-                    "disturbance": {"offset_m": [0.0, 0.19], "frame": "body"}}})");
-  WriteCsv(
-      "t_s,roll_rad,pitch_rad,yaw_rad,x_m,y_m,z_m,w1_radps,w2_radps,w3_radps,w4_radps,dist_N\n"
-      "0,0,0,0,0,0,0,900,901,902,903,0.1\n");
-  const RunLog log = LoadRun(dir_.string());
-  const std::vector<RenderRotor> x4 = X4RenderRotors(0.3);
-  ASSERT_EQ(log.scene.rotors.size(), 4u);
-  for (size_t i = 0; i < 4; ++i) EXPECT_EQ(log.scene.rotors[i].p_BR_B, x4[i].p_BR_B);
-  EXPECT_EQ(log.poses[0].w_radps, (std::vector<double>{900, 901, 902, 903}));
-  EXPECT_TRUE(log.scene.has_point_force);
-  EXPECT_TRUE(log.scene.force_in_body_frame);
-  EXPECT_EQ(log.scene.hover_radps, std::sqrt(1.05 * 9.81 / (4.0 * 3.122e-6)));  // the x4 formula, as before
-}
-
-TEST_F(RenderRunTest, Hex6RunFolderGivesSixRotorsAsSimulated) {
-  // A real run folder of the hex6 sine case, written as `xquad run` writes it.
-  const Scenario s =
-      LoadScenario(std::string(XQUAD_SOURCE_DIR) + "/scenarios/airframes/hex6_sine.yaml", {{"duration_s", "0.5"}});
-  CsvWriter csv((dir_ / "timeseries.csv").string());
-  const RunResult result = Simulate(s, &csv);
-  csv.Close();
-  ASSERT_EQ(result.status, RunStatus::kOk);
-  WriteJsonFile((dir_ / "summary.json").string(), SummaryJson(s, result));
-
-  const RunLog log = LoadRun(dir_.string());
-  const RotorSet rotors = Rotors(s.model);
-  ASSERT_EQ(rotors.count, 6);
-  ASSERT_EQ(log.scene.rotors.size(), 6u);
-  for (int i = 0; i < 6; ++i) {
-    SCOPED_TRACE(i);
-    EXPECT_EQ(log.scene.rotors[static_cast<size_t>(i)].p_BR_B, rotors[i].p_BR_B);  // JSON numbers round-trip
-    EXPECT_EQ(log.scene.rotors[static_cast<size_t>(i)].ccw, rotors[i].spin > 0.0);
-  }
-  ASSERT_EQ(log.poses.size(), 501u);
-  for (const RenderPose& p : log.poses) EXPECT_EQ(p.w_radps.size(), 6u);
-  EXPECT_EQ(log.scene.hover_radps, result.hover_speed_radps);  // from metrics, not the x4 formula
-  // Dis(0) = 0: the first row hovers, at the mixer's least-squares w² for u1 = m g (a few roundings off).
-  EXPECT_NEAR(log.poses[0].w_radps[5], result.hover_speed_radps, 1e-12 * result.hover_speed_radps);
-  EXPECT_TRUE(log.scene.has_point_force);
-  EXPECT_EQ(log.scene.offset_m, (std::array<double, 2>{0.0, 0.19}));
-  EXPECT_FALSE(log.scene.force_in_body_frame);
-}
-
-TEST_F(RenderRunTest, TheArrowIsTheFirstPointForceOfTheList) {
-  const char* const kRotors = R"("rotors": [{"position_m": [0.27, 0, 0], "spin": "ccw"},
-      {"position_m": [0, 0.27, 0], "spin": "cw"}, {"position_m": [-0.27, 0, 0], "spin": "ccw"},
-      {"position_m": [0, -0.27, 0], "spin": "cw"}])";
-  WriteSummary(std::string("{") + kRotors + R"(, "scenario": {"model": {"arm_m": 0.27}, "disturbances": [
-      {"type": "torque"}, {"type": "point_force", "offset_m": [0.1, -0.2], "frame": "body"},
-      {"type": "point_force", "offset_m": [0.3, 0.3], "frame": "world"}]}})");
-  WriteCsv(
-      "t_s,roll_rad,pitch_rad,yaw_rad,x_m,y_m,z_m,w1_radps,w2_radps,w3_radps,w4_radps,dist_torque_Nm,dist_N,dist2_N\n"
-      "0,0,0,0,0,0,0,900,900,900,900,0.5,0.1,0.3\n");
-  const RunLog log = LoadRun(dir_.string());
-  EXPECT_EQ(log.scene.rotors[1].p_BR_B, Eigen::Vector3d(0, 0.27, 0));
-  EXPECT_FALSE(log.scene.rotors[1].ccw);
-  EXPECT_TRUE(log.scene.has_point_force);
-  EXPECT_EQ(log.scene.offset_m, (std::array<double, 2>{0.1, -0.2}));
-  EXPECT_TRUE(log.scene.force_in_body_frame);
-  EXPECT_EQ(log.poses[0].dist_N, 0.1);
-  EXPECT_EQ(log.scene.hover_radps, 900.0);  // no hover speed in the summary: the first row's mean speed
-
-  // Only a torque: no arrow, and no dist_N column needed.
-  WriteSummary(std::string("{") + kRotors + R"(, "scenario": {"model": {}, "disturbances": [{"type": "torque"}]}})");
-  WriteCsv(
-      "t_s,roll_rad,pitch_rad,yaw_rad,x_m,y_m,z_m,w1_radps,w2_radps,w3_radps,w4_radps,dist_torque_Nm\n"
-      "0,0,0,0,0,0,0,900,900,900,900,0.5\n");
-  EXPECT_FALSE(LoadRun(dir_.string()).scene.has_point_force);
-}
-
-TEST_F(RenderRunTest, BadRotorsAreLocatedByFileAndKey) {
-  const std::string json = (dir_ / "summary.json").string();
-  const std::string csv = (dir_ / "timeseries.csv").string();
-  WriteCsv(
-      "t_s,roll_rad,pitch_rad,yaw_rad,x_m,y_m,z_m,w1_radps,w2_radps,w3_radps,w4_radps,w5_radps,dist_N\n"
-      "0,0,0,0,0,0,0,900,900,900,900,900,0\n");
-  WriteSummary(R"({"rotors": [{"position_m": [0.2, 0, 0], "spin": "ccw"}, {"spin": "cw"}],
-                   "scenario": {"model": {}, "disturbance": {"offset_m": [0, 0.19]}}})");
-  EXPECT_EQ(LoadError(), "error: " + json + ": rotors.1.position_m: missing");
-  WriteSummary(R"({"rotors": [{"position_m": [0.2, 0, 0], "spin": "up"}], "scenario": {"model": {}}})");
-  EXPECT_EQ(LoadError(), "error: " + json + ": rotors.0.spin: want ccw or cw");
-  WriteSummary(R"({"scenario": {"model": {"arm_m": 0.27}, "disturbances": [{"type": "point_force"}]}})");
-  EXPECT_EQ(LoadError(), "error: " + json + ": scenario.disturbances.0.offset_m: missing");
-  // Six rotors in the summary, five speeds in the log; four in the summary, a fifth speed in the log.
-  std::string six = R"({"rotors": [)";
-  for (int i = 0; i < 6; ++i) six += std::string(i ? "," : "") + R"({"position_m": [0.2, 0, 0], "spin": "ccw"})";
-  WriteSummary(six + R"(], "scenario": {"model": {}, "disturbance": {"offset_m": [0, 0.19]}}})");
-  EXPECT_EQ(LoadError(), "error: " + csv + ": missing column 'w6_radps'");
-  WriteSummary(R"({"scenario": {"model": {"arm_m": 0.27}, "disturbance": {"offset_m": [0, 0.19]}}})");
-  EXPECT_EQ(LoadError(), "error: " + csv + ": column 'w5_radps', but summary.json has 4 rotors");
 }
 
 }  // namespace

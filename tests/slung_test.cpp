@@ -10,6 +10,7 @@
 #include <cmath>
 #include <vector>
 
+#include "model/attitude.h"
 #include "plant/bullet_plant.h"
 #include "test_support.h"
 
@@ -129,6 +130,37 @@ TEST(Slung, LogsAngleAndTension) {
   EXPECT_NEAR(sink.At(0, "slung_angle_rad"), 0.3, 1e-12);  // as released, to rounding of the placement
   EXPECT_EQ(sink.At(0, "slung_tension_N"), 0.0);           // no step yet
   EXPECT_GT(sink.At(100, "slung_tension_N"), 0.0);         // a rod in tension
+}
+
+TEST(Slung, LogsWhereTheSphereIsFromTheAirframe) {
+  test::RecordingSink sink;
+  const Scenario s = LoadScenario(test::kSourceDir + "/scenarios/payload/slung.yaml", {{"duration_s", "2", "test"}});
+  ASSERT_EQ(Simulate(s, &sink).status, RunStatus::kOk);
+  const SlungConfig c = Config(0.3);  // the shipped scenario's rod and release angle, for the closed form below
+  const Eigen::Vector3d p_BA_B(0.0, 0.0, -0.05);  // the scenario's attach_m
+  const auto p_BS_W = [&](size_t k) {
+    return Eigen::Vector3d(sink.At(k, "slung_dx_m"), sink.At(k, "slung_dy_m"), sink.At(k, "slung_dz_m"));
+  };
+  // At release the airframe is level: the joint is attach_m below B, the sphere ℓ from it swung by θ0 about x.
+  const double l = c.rod_m, theta0 = c.initial_angle_rad;
+  const Eigen::Vector3d want0 = p_BA_B + Eigen::Vector3d(0.0, l * std::sin(theta0), -l * std::cos(theta0));
+  EXPECT_LT((p_BS_W(0) - want0).norm(), 1e-12) << p_BS_W(0).transpose();  // the placement's rounding
+  // Along the swing: the sphere stays ℓ from the joint at B + R_WB·attach_m (the rod is rigid; the joint drifts by
+  // micrometres, 2.0e-6 m at worst over these 2 s: 1e-5 m catches a sphere placed from another point, attach_m being
+  // 5e-2 m), and the rod's direction is the logged angle's: 1e-7, as the logged
+  // acos is ill-conditioned at the vertical the swing crosses (an error of √(2·eps) ≈ 2e-8 rad there).
+  double worst_length = 0.0, worst_angle = 0.0;
+  for (size_t k = 0; k < sink.rows.size(); ++k) {
+    const Eigen::Matrix3d R_WB = QuaternionFromEuler(sink.rows[k].attitude).toRotationMatrix();
+    const Eigen::Vector3d rod_W = p_BS_W(k) - R_WB * p_BA_B;
+    worst_length = std::max(worst_length, std::abs(rod_W.norm() - l));
+    const double angle = std::atan2(rod_W.head<2>().norm(), -rod_W.z());
+    worst_angle = std::max(worst_angle, std::abs(angle - sink.At(k, "slung_angle_rad")));
+  }
+  RecordProperty("rod_length_worst_error_m", fmt::format("{:.3g}", worst_length));
+  RecordProperty("angle_worst_error_rad", fmt::format("{:.3g}", worst_angle));
+  EXPECT_LT(worst_length, 1e-5);
+  EXPECT_LT(worst_angle, 1e-7);
 }
 
 TEST(Slung, NeedsTheBulletPlantAndFreeTranslation) {

@@ -214,6 +214,8 @@ int main(int argc, char** argv) {
     CheckDataDirEnvironment();
     for (const std::string& p : plugins) LoadPlugin(p, "--plugin");
     if (run_cmd->parsed()) {
+      // --render: its font and ffmpeg are checked first, so that a missing one costs no run and writes nothing.
+      if (render_after_run) CheckRenderSetup(render);
       std::string run_dir;
       const int rc = RunCommand(run, &g_stop_signal, &run_dir);
       // --render: the frames and video of what was logged, also of a diverged run (up to where it diverged).

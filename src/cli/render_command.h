@@ -9,7 +9,8 @@
 namespace xquad {
 
 /// Renders the run; returns the exit code (0, or 130/143 when stopped, nothing written). Throws InputError
-/// on bad input (options, the run's files, ffmpeg missing), before anything is written.
+/// on bad input (the options, the run's files) and EnvironmentError when the HUD's font or ffmpeg is missing,
+/// before anything is written.
 int RenderCommand(const RenderOptions& opt, const std::atomic<int>* stop);
 
 }  // namespace xquad

@@ -16,6 +16,7 @@
 #include <optional>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "config/input_error.h"
@@ -207,6 +208,66 @@ Json Encode(const S& s) {
   S::Fields(s, [&](const char* key, const auto& field) { j[key] = Encode(field); });
   return j;
 }
+
+// ---- Decoding what Encode wrote: the same Fields lists, from JSON (a result's resolved config read back). ----
+
+/// Reads JSON that Encode wrote (a run's summary.json) back into config structs. A key S does not list is
+/// skipped (a summary of another version may have more); an absent key keeps its default; a value of the wrong
+/// kind is an InputError naming `file` and the key path.
+class JsonDecoder {
+ public:
+  explicit JsonDecoder(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void Fail(const std::string& path, const std::string& what) const {
+    throw InputError(fmt::format("error: {}: {}: {}", file_, path, what));
+  }
+
+  template <class J>
+  void Decode(const J& j, const std::string& path, double& out) const {
+    if (!j.is_number() || !std::isfinite(j.template get<double>())) Fail(path, "expected a finite number");
+    out = j.template get<double>();
+  }
+  template <class J>
+  void Decode(const J& j, const std::string& path, std::string& out) const {
+    if (!j.is_string()) Fail(path, "expected a string");
+    out = j.template get<std::string>();
+  }
+  template <class J, size_t N>
+  void Decode(const J& j, const std::string& path, std::array<double, N>& out) const {
+    if (!j.is_array() || j.size() != N) Fail(path, fmt::format("expected a list of {} numbers", N));
+    for (size_t i = 0; i < N; ++i) Decode(j[i], JoinPath(path, std::to_string(i)), out[i]);
+  }
+  template <class J, class T>
+  void Decode(const J& j, const std::string& path, std::vector<T>& out) const {
+    if (!j.is_array()) Fail(path, "expected a list");
+    out.assign(j.size(), T{});
+    for (size_t i = 0; i < j.size(); ++i) Decode(j[i], JoinPath(path, std::to_string(i)), out[i]);
+  }
+  template <class J, class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
+  void Decode(const J& j, const std::string& path, E& out) const {
+    std::vector<std::string> allowed;
+    for (const auto& [value, name] : EnumNames(E{})) {
+      if (j.is_string() && j.template get<std::string>() == name) {
+        out = value;
+        return;
+      }
+      allowed.emplace_back(name);
+    }
+    Fail(path, fmt::format("expected one of {}", fmt::join(allowed, ", ")));
+  }
+  template <class J, class S, std::enable_if_t<std::is_class_v<S> && HasFields<S>::value, int> = 0>
+  void Decode(const J& j, const std::string& path, S& out) const {
+    if (j.is_null()) return;  // as Decoder: an empty section keeps its defaults
+    if (!j.is_object()) Fail(path, "expected a map of keys");
+    S::Fields(out, [&](const char* key, auto& field) {
+      const auto it = j.find(key);
+      if (it != j.end()) Decode(*it, JoinPath(path, key), field);
+    });
+  }
+
+ private:
+  std::string file_;
+};
 
 /// Every key path of S's Fields (maps and leaves), under `prefix`; for telling a known key from a typo.
 template <class S>

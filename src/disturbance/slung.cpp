@@ -53,6 +53,8 @@ void SlungSource::AddLoads(const DisturbanceInput& in, Loads* /*loads*/, double*
   const Eigen::Vector3d u_W = rod_W.normalized();
   channels[0] = std::acos(std::clamp(-u_W.z(), -1.0, 1.0));
   channels[1] = in.body->f_A_W.dot(u_W);  // a rod in tension pulls the airframe toward the sphere
+  const Eigen::Vector3d p_BS_W = in.body->p_WS_W - in.state->p_WB_W;  // from B, as the log's x_m, y_m, z_m are
+  for (int i = 0; i < 3; ++i) channels[2 + i] = p_BS_W[i];
 }
 
 DisturbanceRow SlungRow() {

@@ -2,8 +2,9 @@
 // `type: slung` — a load on a rod: a small solid sphere (mass m, radius r, so that it has a finite inertia)
 // joined by a ball joint to the point ℓ above its centre, that point held at a body point of the airframe. The
 // plant simulates it as a second body on a point-to-point constraint (the Bullet plant only, translation free).
-// Logs slung_angle_rad (the rod from the world's downward vertical) and slung_tension_N (the joint's force on the
-// airframe along the rod over the last step; 0 at t = 0).
+// Logs slung_angle_rad (the rod from the world's downward vertical), slung_tension_N (the joint's force on the
+// airframe along the rod over the last step; 0 at t = 0) and slung_dx_m, slung_dy_m, slung_dz_m (the sphere's
+// centre from the airframe's origin B, the logged x_m, y_m, z_m, in world axes: where the renderer draws it).
 
 #include <array>
 
@@ -31,11 +32,14 @@ struct SlungConfig {
 /// The joined body a slung load asks the plant for.
 ExtraBody SlungBody(const SlungConfig& c);
 
-/// The slung entry at run time: asks the plant for its sphere and logs the rod's angle and tension.
+/// The slung entry at run time: asks the plant for its sphere and logs the rod's angle and tension and
+/// where the sphere is.
 class SlungSource final : public LoadSource {
  public:
   explicit SlungSource(const SlungConfig& c) : config_(c) {}
-  std::vector<std::string> channel_names() const override { return {"slung_angle_rad", "slung_tension_N"}; }
+  std::vector<std::string> channel_names() const override {
+    return {"slung_angle_rad", "slung_tension_N", "slung_dx_m", "slung_dy_m", "slung_dz_m"};
+  }
   void AddLoads(const DisturbanceInput& in, Loads* loads, double* channels) override;
   std::optional<ExtraBody> body() const override { return SlungBody(config_); }
 

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "config/decode.h"
 #include "config/input_error.h"
 #include "control/reference.h"
 #include "model/airframe.h"
@@ -59,8 +60,6 @@ bool ParseDouble(std::string_view s, double* v) {
   const auto r = std::from_chars(s.data(), s.data() + s.size(), *v);
   return r.ec == std::errc() && r.ptr == s.data() + s.size();
 }
-
-using Json = nlohmann::json;
 
 // A number at `key` of `obj`, or a located error naming the file and the key path.
 double NumberAt(const Json& obj, const char* key, const std::string& path, const std::string& key_path) {
@@ -161,36 +160,15 @@ std::string ControllerName(const Json& c) {
   return type;
 }
 
-// The summary's `reference` block as the step loop read it (constant, steps, sines); absent keys keep their
-// defaults, as the scenario loader's do.
-ReferenceConfig ReferenceOf(const Json& scenario) {
+// The summary's `reference` block, which Encode wrote from the scenario's ReferenceConfig, read back through the
+// same key list; absent keys keep their defaults, as the scenario loader's do.
+ReferenceConfig ReferenceOf(const Json& scenario, const std::string& path) {
   ReferenceConfig c;
-  if (!scenario.contains("reference") || !scenario["reference"].is_object()) return c;
-  const Json& r = scenario["reference"];
-  const auto number = [](const Json& o, const char* key, double fallback) {
-    return o.contains(key) && o[key].is_number() ? o[key].get<double>() : fallback;
-  };
-  const auto axis = [](const Json& o) {
-    const std::string a = o.value("axis", "roll");
-    return a == "pitch" ? Axis::kPitch : a == "yaw" ? Axis::kYaw : Axis::kRoll;
-  };
-  c.roll_rad = number(r, "roll_rad", 0.0);
-  c.pitch_rad = number(r, "pitch_rad", 0.0);
-  c.yaw_rad = number(r, "yaw_rad", 0.0);
-  for (const Json& s : r.value("steps", Json::array())) {
-    if (s.is_object()) c.steps.push_back({number(s, "t_s", 0.0), axis(s), number(s, "value_rad", 0.0)});
-  }
-  for (const Json& s : r.value("sines", Json::array())) {
-    if (s.is_object()) {
-      c.sines.push_back(
-          {axis(s), number(s, "amplitude_rad", 0.0), number(s, "frequency_Hz", 0.0), number(s, "phase_rad", 0.0)});
-    }
-  }
+  if (scenario.contains("reference")) JsonDecoder(path).Decode(scenario["reference"], "scenario.reference", c);
   return c;
 }
 
 // The first `payload` entry's attach point (body frame); false when there is none.
-// A `slung` load (a second body on a rope) is not drawn yet: its log has an angle and a tension, not a position.
 bool PayloadOf(const Json& scenario, const std::string& path, std::array<double, 3>* offset_m) {
   if (!scenario.contains("disturbances") || !scenario["disturbances"].is_array()) return false;
   const Json& list = scenario["disturbances"];
@@ -201,6 +179,29 @@ bool PayloadOf(const Json& scenario, const std::string& path, std::array<double,
       *offset_m = {p[0], p[1], p[2]};
       return true;
     }
+  }
+  return false;
+}
+
+// The first `slung` entry's joint (body frame), sphere radius and how far it reaches from B; false when there is
+// none.
+bool SlungOf(const Json& scenario, const std::string& path, RenderScene* scene) {
+  if (!scenario.contains("disturbances") || !scenario["disturbances"].is_array()) return false;
+  const Json& list = scenario["disturbances"];
+  for (size_t i = 0; i < list.size(); ++i) {
+    if (!list[i].is_object() || list[i].value("type", "") != "slung") continue;
+    const std::string at = fmt::format("scenario.disturbances.{}", i);
+    const std::vector<double> a = NumbersAt(list[i], "attach_m", 3, path, at + ".attach_m");
+    const auto positive = [&](const char* key) {
+      const double v = NumberAt(list[i], key, path, at + "." + key);
+      if (!(v > 0.0) || !std::isfinite(v))
+        throw InputError(fmt::format("error: {}: {}.{}: must be > 0", path, at, key));
+      return v;
+    };
+    scene->slung_attach_m = {a[0], a[1], a[2]};
+    scene->slung_radius_m = positive("radius_m");
+    scene->slung_reach_m = Eigen::Vector3d(a[0], a[1], a[2]).norm() + positive("rod_m") + scene->slung_radius_m;
+    return true;
   }
   return false;
 }
@@ -227,8 +228,9 @@ SummaryFacts ParseRunSummary(const std::string& json_text, const std::string& pa
   log->controller = ControllerName(scenario.value("controller", Json()));
   log->plant = scenario.contains("physics") ? scenario["physics"].value("plant", "") : "";
   SummaryFacts facts;
-  facts.reference = ReferenceOf(scenario);
+  facts.reference = ReferenceOf(scenario, path);
   facts.payload = PayloadOf(scenario, path, &log->scene.payload_offset_m);
+  facts.slung = SlungOf(scenario, path, &log->scene);
   return facts;
 }
 
@@ -257,8 +259,10 @@ void ParseRunTimeseries(const std::string& text, const SummaryFacts& facts, RunL
   for (size_t i = 0; i < rotor_count; ++i) names.push_back(fmt::format("w{}_radps", i + 1));
   if (log.scene.has_point_force) names.push_back("dist_N");
   const size_t required = names.size();
-  const size_t kWind = names.size(), kPayload = kWind + 3, kRollDes = kPayload + 1, kPitchDes = kRollDes + 1;
-  for (const char* n : {"wind_x_mps", "wind_y_mps", "wind_z_mps", "payload_mass_kg", "roll_des_rad", "pitch_des_rad"})
+  const size_t kWind = names.size(), kPayload = kWind + 3, kRollDes = kPayload + 1, kPitchDes = kRollDes + 1,
+               kSlung = kPitchDes + 1;
+  for (const char* n : {"wind_x_mps", "wind_y_mps", "wind_z_mps", "payload_mass_kg", "roll_des_rad", "pitch_des_rad",
+                        "slung_dx_m", "slung_dy_m", "slung_dz_m"})
     names.emplace_back(n);
   std::vector<std::string_view> header = Split(lines[0], ',');
   for (auto& h : header) {
@@ -281,6 +285,8 @@ void ParseRunTimeseries(const std::string& text, const SummaryFacts& facts, RunL
   log.scene.has_wind = col[kWind] != kAbsent && col[kWind + 1] != kAbsent && col[kWind + 2] != kAbsent;
   log.scene.has_payload = facts.payload && col[kPayload] != kAbsent;
   const bool has_des = col[kRollDes] != kAbsent && col[kPitchDes] != kAbsent;
+  log.scene.has_slung =
+      facts.slung && col[kSlung] != kAbsent && col[kSlung + 1] != kAbsent && col[kSlung + 2] != kAbsent;
 
   std::vector<double> v(names.size(), 0.0);
   for (size_t li = 1; li < lines.size(); ++li) {
@@ -310,6 +316,7 @@ void ParseRunTimeseries(const std::string& text, const SummaryFacts& facts, RunL
     p.dist_N = log.scene.has_point_force ? v[required - 1] : 0.0;
     p.wind_W_mps = Eigen::Vector3d(v[kWind], v[kWind + 1], v[kWind + 2]);
     p.payload_kg = v[kPayload];
+    if (log.scene.has_slung) p.p_BS_W = Eigen::Vector3d(v[kSlung], v[kSlung + 1], v[kSlung + 2]);
     // e = reference − state: the outer loop's commanded attitude when it logged one, else the scenario's.
     const Euler ref = has_des ? Euler{v[kRollDes], v[kPitchDes], 0.0} : ReferenceAt(facts.reference, v[0]).attitude;
     log.roll_error_rad.push_back(ref.roll_rad - p.attitude.roll_rad);
@@ -333,10 +340,11 @@ void ParseRunTimeseries(const std::string& text, const SummaryFacts& facts, RunL
     max_dist = std::max(max_dist, std::abs(p.dist_N));
     max_wind = std::max(max_wind, p.wind_W_mps.norm());
     min_z = std::min(min_z, p.p_W.z());
+    if (log.scene.has_slung) min_z = std::min(min_z, p.p_W.z() + p.p_BS_W.z() - log.scene.slung_radius_m);
   }
   log.scene.arrow_m_per_N = max_dist > 0.3 ? RoundScaleDown(0.3 / max_dist) : 1.0;
   log.scene.wind_m_per_mps = max_wind > 0.0 ? std::min(0.1, RoundScaleDown(0.4 / max_wind)) : 0.1;
-  log.scene.ground_z_m = min_z - 0.35;  // below the lowest point flown
+  log.scene.ground_z_m = min_z - 0.35;  // below the lowest point flown (or swung through)
   const double t0 = log.t_s.front(), span = log.t_s.back() - t0;
   for (size_t i = 0; i < log.poses.size(); ++i) log.poses[i].progress = span > 0 ? (log.t_s[i] - t0) / span : 1.0;
 }

@@ -33,7 +33,11 @@ struct RenderScene {
   double wind_m_per_mps = 0.05;  ///< wind arrow length per m/s of wind [m/(m/s)]
   bool has_payload = false;      ///< the log has payload_mass_kg: a box at payload_offset_m while it is carried
   std::array<double, 3> payload_offset_m{0.0, 0.0, 0.0};  ///< where the payload hangs, body frame [m]
-  double ground_z_m = -0.35;                              ///< height of the ground grid, world frame [m]
+  bool has_slung = false;  ///< the log has slung_d{x,y,z}_m: a rod from slung_attach_m and a sphere at its end
+  std::array<double, 3> slung_attach_m{0.0, 0.0, 0.0};  ///< the rod's joint, body frame from B [m]
+  double slung_radius_m = 0.02;                         ///< the sphere's radius [m]
+  double slung_reach_m = 0.0;  ///< the farthest the sphere's surface gets from B: |attach_m| + rod_m + radius_m [m]
+  double ground_z_m = -0.35;   ///< height of the ground grid, world frame [m]
 };
 
 /// One logged state, as read from timeseries.csv.
@@ -45,6 +49,7 @@ struct RenderPose {
   double progress = -1.0;                                ///< 0..1 draws a HUD time bar; < 0 none
   Eigen::Vector3d wind_W_mps = Eigen::Vector3d::Zero();  ///< wind at the centre of mass, world frame [m/s]
   double payload_kg = 0.0;                               ///< payload mass still carried [kg]
+  Eigen::Vector3d p_BS_W = Eigen::Vector3d::Zero();  ///< a slung sphere's centre from the body position, world axes [m]
 };
 
 /// The logged states of a run, in time order, and what the scene and the HUD need from its summary.
@@ -60,10 +65,12 @@ struct RunLog {
   std::string summary_path;
 };
 
-/// What the reader takes from summary.json besides the scene: the attitude reference, whether a payload flew.
+/// What the reader takes from summary.json besides the scene: the attitude reference, whether a payload or a
+/// slung load flew.
 struct SummaryFacts {
   ReferenceConfig reference;
   bool payload = false;
+  bool slung = false;
 };
 
 /// The largest summary.json the reader takes [bytes]: a summary is a few kB; beyond this it is not one.
@@ -78,8 +85,9 @@ void ParseRunTimeseries(const std::string& csv_text, const SummaryFacts& facts, 
 
 /// Reads RUNDIR/timeseries.csv and RUNDIR/summary.json. Throws InputError naming the file on bad input.
 /// Rows after the first non-finite state (a diverged run's last row) are dropped. Optional columns: the first
-/// wind entry's wind_{x,y,z}_mps, a payload's payload_mass_kg, an outer loop's roll_des_rad and pitch_des_rad
-/// (the attitude reference it commanded; without them the reference is the summary's `reference`).
+/// wind entry's wind_{x,y,z}_mps, a payload's payload_mass_kg, the first slung load's slung_d{x,y,z}_m, an outer
+/// loop's roll_des_rad and pitch_des_rad (the attitude reference it commanded; without them the reference is the
+/// summary's `reference`, read through ReferenceConfig's own key list).
 RunLog LoadRun(const std::string& run_dir);
 
 /// Checks that `ghost` can be drawn over `main` (the same logged span and rotor count); throws InputError naming
