@@ -40,7 +40,8 @@ case "$check" in
       || fail "--no-hud needed the font: $(cat "$work/err")"
     ;;
   run_render_checks_font_and_ffmpeg_first)
-    # `xquad run --render` without the HUD's font or without ffmpeg: exit 74 naming it, before the run (no folder).
+    # `xquad run --render` without the HUD's font or without ffmpeg: exit 74 naming it, before the run (no folder);
+    # after the scenario's own errors.
     XQUAD_FONT=/nonexistent/DejaVuSans.ttf "$xquad" run --render --set duration_s=0.2 --out "$work/r" -q 2>"$work/err"; rc=$?
     [ $rc -eq 74 ] || fail "no font: exit $rc, want 74: $(cat "$work/err")"
     grep -q "^error: font: /nonexistent/DejaVuSans.ttf: FreeType cannot read it" "$work/err" || fail "message: $(cat "$work/err")"
@@ -49,6 +50,11 @@ case "$check" in
     [ $rc -eq 74 ] || fail "no ffmpeg: exit $rc, want 74: $(cat "$work/err")"
     grep -q "^error: ffmpeg: not found on PATH" "$work/err" || fail "message: $(cat "$work/err")"
     [ ! -e "$work/r" ] || fail "no ffmpeg: the run was written: $(ls "$work/r")"
+    # A bad scenario as well: the user's input is named first (exit 2), then what to install.
+    PATH=/nonexistent "$xquad" run --render --set bogus_key=1 --out "$work/r" -q 2>"$work/err"; rc=$?
+    [ $rc -eq 2 ] || fail "bad scenario, no ffmpeg: exit $rc, want 2: $(cat "$work/err")"
+    grep -q "^error: .*bogus_key" "$work/err" || fail "message: $(cat "$work/err")"
+    [ ! -e "$work/r" ] || fail "bad scenario: the run was written: $(ls "$work/r")"
     ;;
   progress_and_interrupt)
     run --set duration_s=1 --out "$work/a"

@@ -150,6 +150,29 @@ TEST_F(RunLogTest, SlungIsDrawnOnlyWithTheSummarysEntryAndTheLogsColumns) {
             "error: " + (dir_ / "summary.json").string() + ": scenario.disturbances.1.radius_m: must be > 0");
 }
 
+TEST_F(RunLogTest, SomeOfAColumnGroupOrANonFiniteValueBeforeTheLastRowIsBadInput) {
+  const std::string csv = (dir_ / "timeseries.csv").string();
+  const std::string slung =
+      R"({"scenario": {"model": {"arm_m": 0.27}, "disturbances": [{"type": "slung", "mass_kg": 0.1,
+          "radius_m": 0.03, "rod_m": 0.4, "attach_m": [0.0, 0.0, -0.02], "initial_angle_rad": 0.0}]}})";
+  // xquad writes slung_d{x,y,z}_m (and wind_{x,y,z}_mps, roll_des_rad with pitch_des_rad) together.
+  Write(slung, std::string(kHeader) + ",slung_dx_m,slung_dy_m\n0,0,0,0,0,0,0,900,900,900,900,0,0\n");
+  EXPECT_EQ(LoadError(),
+            "error: " + csv + ": missing column 'slung_dz_m' (the header has 'slung_dy_m', which is written with it)");
+  Write(slung, std::string(kHeader) + ",wind_y_mps\n0,0,0,0,0,0,0,900,900,900,900,0\n");
+  EXPECT_EQ(LoadError(),
+            "error: " + csv + ": missing column 'wind_z_mps' (the header has 'wind_y_mps', which is written with it)");
+  // A run stops at its first non-finite row: on the last row it is a diverged run's end, dropped; before the last
+  // row it is not a log xquad wrote.
+  const std::string head = std::string(kHeader) + ",slung_dx_m,slung_dy_m,slung_dz_m\n";
+  Write(slung, head + "0,0,0,0,0,0,0,900,900,900,900,0,0,-0.4\n0.1,0,0,0,0,0,0,900,900,900,900,nan,0,-0.4\n");
+  EXPECT_EQ(LoadRun(dir_.string()).poses.size(), 1u);
+  Write(slung, head + "0,0,0,0,0,0,0,900,900,900,900,nan,0,-0.4\n0.1,0,0,0,0,0,0,900,900,900,900,0,0,-0.4\n");
+  EXPECT_EQ(LoadError(), "error: " + csv +
+                             ":2: slung_dx_m: not finite ('nan') before the last row (a diverged run's log ends at "
+                             "its first non-finite row)");
+}
+
 TEST_F(RunLogTest, OldSummaryGivesTheX4LayoutFromTheArm) {
   WriteSummary(R"({"scenario": {"model": {"arm_m": 0.3, "mass_kg": 1.05, "gravity_mps2": 9.81, "kt_Ns2": 3.122e-6},
                     "disturbance": {"offset_m": [0.0, 0.19], "frame": "body"}}})");

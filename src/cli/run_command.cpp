@@ -15,12 +15,14 @@
 
 namespace xquad {
 
-int RunCommand(const RunOptions& opt, const std::atomic<int>* stop, std::string* out_dir_used) {
+int RunCommand(const RunOptions& opt, const std::atomic<int>* stop, std::string* out_dir_used,
+               const std::function<void()>& before_writing) {
   std::vector<Override> overrides;
   for (const std::string& text : opt.sets) overrides.push_back(ParseOverride(text));
   if (!opt.plant.empty()) overrides.push_back({"physics.plant", opt.plant, "--plant"});  // last: it wins
   const Scenario scenario = LoadScenario(opt.scenario_path, overrides);
   for (const std::string& w : scenario.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  if (before_writing) before_writing();
   const std::string out_dir =
       opt.out_dir.empty() ? (std::filesystem::path("results") / scenario.name).string() : opt.out_dir;
 

@@ -282,11 +282,25 @@ void ParseRunTimeseries(const std::string& text, const SummaryFacts& facts, RunL
     throw InputError(
         fmt::format("error: {}: column '{}', but summary.json has {} rotors", csv_path, extra, rotor_count));
   }
-  log.scene.has_wind = col[kWind] != kAbsent && col[kWind + 1] != kAbsent && col[kWind + 2] != kAbsent;
+  // Columns that xquad writes together: all of them, or none (a log without them); some of them is a damaged log.
+  const auto all_or_none = [&](size_t first, size_t count) {
+    size_t present = kAbsent, absent = kAbsent;  // one of each, if any
+    for (size_t k = first; k < first + count; ++k) {
+      if (col[k] != kAbsent)
+        present = k;
+      else
+        absent = k;
+    }
+    if (present != kAbsent && absent != kAbsent) {
+      throw InputError(fmt::format("error: {}: missing column '{}' (the header has '{}', which is written with it)",
+                                   csv_path, names[absent], names[present]));
+    }
+    return present != kAbsent;
+  };
+  log.scene.has_wind = all_or_none(kWind, 3);
   log.scene.has_payload = facts.payload && col[kPayload] != kAbsent;
-  const bool has_des = col[kRollDes] != kAbsent && col[kPitchDes] != kAbsent;
-  log.scene.has_slung =
-      facts.slung && col[kSlung] != kAbsent && col[kSlung + 1] != kAbsent && col[kSlung + 2] != kAbsent;
+  const bool has_des = all_or_none(kRollDes, 2);
+  log.scene.has_slung = all_or_none(kSlung, 3) && facts.slung;
 
   std::vector<double> v(names.size(), 0.0);
   for (size_t li = 1; li < lines.size(); ++li) {
@@ -295,16 +309,26 @@ void ParseRunTimeseries(const std::string& text, const SummaryFacts& facts, RunL
       throw InputError(
           fmt::format("error: {}:{}: {} values, the header has {}", csv_path, li + 1, cells.size(), header.size()));
     }
-    bool finite = true;
+    size_t non_finite = kAbsent;  // the first column read that is not finite
     for (size_t k = 0; k < names.size(); ++k) {
       if (col[k] == kAbsent) continue;
       if (!ParseDouble(cells[col[k]], &v[k])) {
         throw InputError(fmt::format("error: {}:{}: {}: not a number: '{}'", csv_path, li + 1, names[k],
                                      std::string(cells[col[k]])));
       }
-      finite = finite && std::isfinite(v[k]);
+      if (non_finite == kAbsent && !std::isfinite(v[k])) non_finite = k;
     }
-    if (!finite) break;  // a diverged run: the states up to here are what there is to show
+    if (non_finite != kAbsent) {
+      // A diverged run: xquad stops at its first non-finite row, so that row is the last; the states before it
+      // are what there is to show. A non-finite value with rows after it is not a log xquad wrote.
+      if (li + 1 < lines.size()) {
+        throw InputError(
+            fmt::format("error: {}:{}: {}: not finite ('{}') before the last row (a diverged run's "
+                        "log ends at its first non-finite row)",
+                        csv_path, li + 1, names[non_finite], std::string(cells[col[non_finite]])));
+      }
+      break;
+    }
     if (!log.t_s.empty() && v[0] < log.t_s.back()) {
       throw InputError(
           fmt::format("error: {}:{}: t_s goes back in time ({} after {})", csv_path, li + 1, v[0], log.t_s.back()));

@@ -84,7 +84,8 @@ SummaryFacts ParseRunSummary(const std::string& json_text, const std::string& pa
 void ParseRunTimeseries(const std::string& csv_text, const SummaryFacts& facts, RunLog* log);
 
 /// Reads RUNDIR/timeseries.csv and RUNDIR/summary.json. Throws InputError naming the file on bad input.
-/// Rows after the first non-finite state (a diverged run's last row) are dropped. Optional columns: the first
+/// A last row with a non-finite value (a diverged run's) is dropped; a non-finite value on an earlier row is bad
+/// input. Optional columns, each group all present or all absent (some of a group is bad input): the first
 /// wind entry's wind_{x,y,z}_mps, a payload's payload_mass_kg, the first slung load's slung_d{x,y,z}_m, an outer
 /// loop's roll_des_rad and pitch_des_rad (the attitude reference it commanded; without them the reference is the
 /// summary's `reference`, read through ReferenceConfig's own key list).
