@@ -173,6 +173,19 @@ TEST_F(RunLogTest, SomeOfAColumnGroupOrANonFiniteValueBeforeTheLastRowIsBadInput
                              "its first non-finite row)");
 }
 
+TEST_F(RunLogTest, NamesOfTheWrongKindAreReadAsUnknownNotAnInternalError) {
+  // A disturbance's type, the plant and the AFC form name what is drawn or printed; one that is not a string names
+  // nothing (these threw nlohmann's type_error, exit 70).
+  Write(R"({"scenario": {"model": {"arm_m": 0.27}, "physics": "bullet",
+          "controller": {"type": "pd_afc", "afc": {"form": 1}},
+          "disturbances": [{"type": 5, "radius_m": 0.03, "rod_m": 0.4, "attach_m": [0, 0, 0]}]}})",
+        std::string(kHeader) + ",slung_dx_m,slung_dy_m,slung_dz_m\n0,0,0,0,0,0,0,900,900,900,900,0,0,-0.4\n");
+  const RunLog log = LoadRun(dir_.string());
+  EXPECT_FALSE(log.scene.has_slung);
+  EXPECT_EQ(log.plant, "");
+  EXPECT_EQ(log.controller, "pd_afc");
+}
+
 TEST_F(RunLogTest, OldSummaryGivesTheX4LayoutFromTheArm) {
   WriteSummary(R"({"scenario": {"model": {"arm_m": 0.3, "mass_kg": 1.05, "gravity_mps2": 9.81, "kt_Ns2": 3.122e-6},
                     "disturbance": {"offset_m": [0.0, 0.19], "frame": "body"}}})");

@@ -61,6 +61,12 @@ bool ParseDouble(std::string_view s, double* v) {
   return r.ec == std::errc() && r.ptr == s.data() + s.size();
 }
 
+// The string at `key` of `obj`; "" when obj is no map or the value is absent or no string (what names a thing the
+// reader draws: an unknown name draws nothing).
+std::string StringAt(const Json& obj, const char* key) {
+  return obj.is_object() && obj.contains(key) && obj[key].is_string() ? obj[key].get<std::string>() : "";
+}
+
 // A number at `key` of `obj`, or a located error naming the file and the key path.
 double NumberAt(const Json& obj, const char* key, const std::string& path, const std::string& key_path) {
   if (!obj.contains(key)) throw InputError(fmt::format("error: {}: {}: missing", path, key_path));
@@ -149,7 +155,7 @@ std::string ControllerName(const Json& c) {
   if (type == "position" && c.contains("inner")) return "position around " + ControllerName(c["inner"]);
   if (type == "pd_afc" && c.contains("afc") && c["afc"].is_object()) {
     const Json& afc = c["afc"];
-    const std::string form = afc.value("form", "");
+    const std::string form = StringAt(afc, "form");
     if (form == "paper" && afc.contains("csens") && afc["csens"].is_number()) {
       return fmt::format("pd_afc (paper, Csens {:g})", afc["csens"].get<double>());
     }
@@ -173,7 +179,7 @@ bool PayloadOf(const Json& scenario, const std::string& path, std::array<double,
   if (!scenario.contains("disturbances") || !scenario["disturbances"].is_array()) return false;
   const Json& list = scenario["disturbances"];
   for (size_t i = 0; i < list.size(); ++i) {
-    if (list[i].is_object() && list[i].value("type", "") == "payload") {
+    if (list[i].is_object() && StringAt(list[i], "type") == "payload") {
       const std::vector<double> p =
           NumbersAt(list[i], "offset_m", 3, path, fmt::format("scenario.disturbances.{}.offset_m", i));
       *offset_m = {p[0], p[1], p[2]};
@@ -189,7 +195,7 @@ bool SlungOf(const Json& scenario, const std::string& path, RenderScene* scene) 
   if (!scenario.contains("disturbances") || !scenario["disturbances"].is_array()) return false;
   const Json& list = scenario["disturbances"];
   for (size_t i = 0; i < list.size(); ++i) {
-    if (!list[i].is_object() || list[i].value("type", "") != "slung") continue;
+    if (!list[i].is_object() || StringAt(list[i], "type") != "slung") continue;
     const std::string at = fmt::format("scenario.disturbances.{}", i);
     const std::vector<double> a = NumbersAt(list[i], "attach_m", 3, path, at + ".attach_m");
     const auto positive = [&](const char* key) {
@@ -226,7 +232,7 @@ SummaryFacts ParseRunSummary(const std::string& json_text, const std::string& pa
   PointForceOf(scenario, path, &log->scene);
   log->scene.hover_radps = HoverSpeedOf(j);
   log->controller = ControllerName(scenario.value("controller", Json()));
-  log->plant = scenario.contains("physics") ? scenario["physics"].value("plant", "") : "";
+  log->plant = scenario.contains("physics") ? StringAt(scenario["physics"], "plant") : "";
   SummaryFacts facts;
   facts.reference = ReferenceOf(scenario, path);
   facts.payload = PayloadOf(scenario, path, &log->scene.payload_offset_m);
