@@ -41,8 +41,9 @@ if(XQUAD_SANITIZE OR XQUAD_FUZZ)
     endif()
     set(XQUAD_SANITIZERS fuzzer-no-link,address,undefined)
   endif()
-  # -O1 keeps ASan's stacks readable at a bearable speed; no frame pointer omitted, so leak stacks are whole.
-  add_compile_options(-fsanitize=${XQUAD_SANITIZERS} -fno-sanitize-recover=all -fno-omit-frame-pointer -g -O1)
+  # -O1 keeps ASan's stacks readable at a bearable speed; no frame pointer omitted, so leak stacks are whole;
+  # -g1: line tables only (a report still names file:line), about a third less compile time than -g.
+  add_compile_options(-fsanitize=${XQUAD_SANITIZERS} -fno-sanitize-recover=all -fno-omit-frame-pointer -g1 -O1)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
   list(APPEND XQUAD_WARNINGS -Werror)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
