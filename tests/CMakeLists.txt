@@ -155,7 +155,7 @@ foreach(check bad_input_writes_nothing bad_wind_writes_nothing failed_run_keeps_
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_smoke.sh ${check} $<TARGET_FILE:xquad> ${CMAKE_CURRENT_BINARY_DIR}/cli_${check})
 endforeach()
 # Input limits (size, nesting, alias expansion) from outside: exit 2 naming the limit, nothing written.
-foreach(check file_too_large nesting_too_deep billion_laughs sweep_billion_laughs)
+foreach(check file_too_large nesting_too_deep billion_laughs sweep_billion_laughs name_too_long)
   add_test(NAME cli.input_bounds_${check}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/input_bounds.sh ${check} $<TARGET_FILE:xquad> ${CMAKE_CURRENT_BINARY_DIR}/bounds_${check})
 endforeach()

@@ -42,5 +42,13 @@ case "$check" in
     laughs > "$work/laughs_sweep.yaml"
     refused "laughs_sweep.yaml: more than 100000 values once its aliases are expanded" sweep "$work/laughs_sweep.yaml"
     ;;
+  name_too_long)
+    # A path component past NAME_MAX (255 bytes on Linux): the file system refuses the name itself (ENAMETOOLONG),
+    # which is still the user's input, told at its key (a fuzzer found it escaping as an uncaught exception).
+    long=$(head -c 300 /dev/zero | tr '\0' 'm')
+    refused "model: no model file '$long.yaml' (File name too long)" run --set "model=$long.yaml"
+    printf 'base: %s.yaml\ngrid:\n  duration_s: [0.1]\n' "$long" > "$work/long_base.yaml"
+    refused "long_base.yaml:1:7: base: no file" sweep "$work/long_base.yaml"
+    ;;
   *) fail "unknown check" ;;
 esac

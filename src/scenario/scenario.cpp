@@ -39,7 +39,8 @@ disturbance: {waveform: sine, amplitude_N: 0.2, frequency_Hz: 0.4, offset_m: [0.
 std::string ResolveModelPath(const std::string& name, const std::string& base_dir) {
   const fs::path p(name);
   if (p.is_absolute()) return p.string();
-  if (!base_dir.empty() && fs::exists(fs::path(base_dir) / p)) return (fs::path(base_dir) / p).string();
+  std::error_code ec;  // a name the file system refuses (too long, say) is not there: the caller says so, located
+  if (!base_dir.empty() && fs::exists(fs::path(base_dir) / p, ec)) return (fs::path(base_dir) / p).string();
   if (DataDir().empty()) return std::string();  // no data folder: nothing to fall back on
   return (fs::path(DataDir()) / "models" / p).string();
 }
@@ -68,9 +69,10 @@ std::string ExpandModel(YamlTree* tree, ScenarioFiles* files) {
     if (base_dir.empty()) base_dir = ".";
   }
   const std::string path = ResolveModelPath(m.Scalar(), base_dir);
-  if (!fs::is_regular_file(path)) {
-    throw InputError(fmt::format("error: {}: model: no model file '{}' (looked beside the scenario and in {})", where,
-                                 m.Scalar(),
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) {
+    throw InputError(fmt::format("error: {}: model: no model file '{}'{} (looked beside the scenario and in {})", where,
+                                 m.Scalar(), ec ? " (" + ec.message() + ")" : "",
                                  DataDir().empty() ? "found no data folder among " + DataDirSearchText()
                                                    : (fs::path(DataDir()) / "models").string()));
   }

@@ -139,9 +139,11 @@ class SweepDecoder {
   std::string DecodeBase(const YAML::Node& root, const std::vector<Entry>& top, const std::string& path) const {
     const YAML::Node& base = Required(root, top, "base", "base", "the base scenario file");
     const fs::path file = fs::path(path).parent_path() / Scalar(base, "base", "the path of a scenario file");
-    if (!fs::is_regular_file(file)) {
+    std::error_code ec;  // a name the file system refuses (too long, say) is an input error too
+    if (!fs::is_regular_file(file, ec)) {
       Fail(base, "base",
-           fmt::format("no file '{}' (a relative path starts at the sweep file's folder)", file.string()));
+           fmt::format("no file '{}'{} (a relative path starts at the sweep file's folder)", file.string(),
+                       ec ? " (" + ec.message() + ")" : ""));
     }
     return file.lexically_normal().string();
   }
