@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 #include <utility>
@@ -166,6 +168,21 @@ TEST(Sweep, CasesLoadedFromSharedFilesEqualFreshLoads) {
     EXPECT_EQ(ScenarioToJson(LoadScenario(sweep.base_path, o, &files)).dump(),
               ScenarioToJson(LoadScenario(sweep.base_path, o)).dump())
         << "case " << i;
+  }
+}
+
+// A case that merges a map into a section, after one that set other keys of it, keeps nothing of that case: each
+// load changes a copy of the shared files of its own.
+TEST(Sweep, ASharedFileLoadKeepsNothingOfTheLoadBefore) {
+  ScenarioFiles files;
+  const std::vector<std::vector<Override>> loads = {{{"disturbance", "{waveform: sine, amplitude_N: 0.1}"}},
+                                                    {{"disturbance", "{frame: body}"}},
+                                                    {{"model.mass_kg", "2.5"}},
+                                                    {}};
+  for (size_t i = 0; i < loads.size(); ++i) {
+    EXPECT_EQ(ScenarioToJson(LoadScenario(kBase, loads[i], &files)).dump(),
+              ScenarioToJson(LoadScenario(kBase, loads[i])).dump())
+        << "load " << i;
   }
 }
 

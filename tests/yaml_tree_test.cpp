@@ -171,5 +171,17 @@ TEST(YamlTree, FindNeverInsertsKeys) {
   EXPECT_EQ(YAML::Dump(t.root()), "a: {b: 1}");
 }
 
+// A copy changed leaves the original as it was (the copy's root is its own, not the original's root pointed at it).
+TEST(YamlTree, ChangingACloneLeavesTheOriginal) {
+  const YamlTree t = YamlTree::Parse("a: {b: 1, c: {d: 2}}\n", "f.yaml");
+  YamlTree copy = t.Clone();
+  copy.Set("a.b", "5");
+  copy.Set("a.c", "{e: 3}");
+  copy.Set("x", "4");
+  EXPECT_EQ(YAML::Dump(t.root()), "a: {b: 1, c: {d: 2}}");
+  EXPECT_EQ(YAML::Dump(t.Clone().root()), "a: {b: 1, c: {d: 2}}");
+  EXPECT_EQ(YAML::Dump(copy.root()), "a: {b: 5, c: {d: 2, e: 3}}\nx: 4");
+}
+
 }  // namespace
 }  // namespace xquad

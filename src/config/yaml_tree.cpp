@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <sstream>
 #include <vector>
 
 #include "config/input_error.h"
@@ -13,11 +12,14 @@
 namespace xquad {
 namespace {
 
+// "a.b.c" -> {a, b, c}; "a..b" keeps its empty part; a trailing '.' adds none (as std::getline splits).
 std::vector<std::string> SplitPath(const std::string& key_path) {
   std::vector<std::string> parts;
-  std::string part;
-  std::istringstream in(key_path);
-  while (std::getline(in, part, '.')) parts.push_back(part);
+  for (size_t start = 0; start < key_path.size();) {
+    const size_t dot = std::min(key_path.find('.', start), key_path.size());
+    parts.emplace_back(key_path, start, dot - start);
+    start = dot + 1;
+  }
   return parts;
 }
 
@@ -56,7 +58,8 @@ YamlTree YamlTree::Parse(const std::string& text, const std::string& source) {
 
 YamlTree YamlTree::Clone() const {
   YamlTree t = *this;
-  t.root_ = YAML::Clone(root_);
+  // reset, not operator=: assigning into the shared root would make this tree's root refer to the copy.
+  t.root_.reset(YAML::Clone(root_));
   return t;
 }
 
