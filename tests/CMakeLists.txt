@@ -33,6 +33,7 @@ set(XQUAD_TESTS
   paper_plant_test
   validate_test
   yaml_tree_test
+  decode_test
   rotor_wrench_test
   parallel_for_test
   summary_test

@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -15,6 +17,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <system_error>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -34,6 +37,36 @@ template <class T, class = void>
 struct HasFields : std::false_type {};
 template <class T>
 struct HasFields<T, std::void_t<decltype(T::Fields(std::declval<T&>(), AnyField{}))>> : std::true_type {};
+
+/// A plain decimal number (`-`, digits, `.`, an exponent) as std::from_chars reads it: what yaml-cpp's
+/// stream conversion reads from the same text (both round correctly), without building a stream. False for any
+/// other text (hex, a leading `+`, .inf, out of range), which the caller leaves to yaml-cpp.
+inline bool ParsePlainNumber(const std::string& text, double* out) {
+  const char* b = text.data();
+  const char* e = b + text.size();
+  const char* p = b + (b != e && *b == '-');
+  if (p == e || !(std::isdigit(static_cast<unsigned char>(*p)) || *p == '.')) return false;
+  for (const char* c = p; c != e; ++c) {
+    if (!std::isdigit(static_cast<unsigned char>(*c)) && *c != '.' && *c != 'e' && *c != 'E' && *c != '-' && *c != '+')
+      return false;
+  }
+  const auto r = std::from_chars(b, e, *out);
+  return r.ec == std::errc() && r.ptr == e;
+}
+
+/// A plain decimal integer (`-`, digits without a leading zero), as yaml-cpp reads it; false otherwise (yaml-cpp
+/// reads "010" as octal and "0x10" as hex: those are left to it).
+inline bool ParsePlainInteger(const std::string& text, long long* out) {
+  const char* b = text.data();
+  const char* e = b + text.size();
+  const char* p = b + (b != e && *b == '-');
+  if (p == e || (*p == '0' && p + 1 != e)) return false;
+  for (const char* c = p; c != e; ++c) {
+    if (!std::isdigit(static_cast<unsigned char>(*c))) return false;
+  }
+  const auto r = std::from_chars(b, e, *out);
+  return r.ec == std::errc() && r.ptr == e;
+}
 
 /// `prefix.key`, or `key` at the top.
 inline std::string JoinPath(const std::string& prefix, const std::string& key) {
@@ -71,6 +104,7 @@ class Decoder {
 
   void Decode(const YAML::Node& n, const std::string& path, double& out) const {
     if (!n.IsScalar()) Fail(path, "expected a number");
+    if (ParsePlainNumber(n.Scalar(), &out)) return;  // finite: from_chars refuses what would overflow
     try {
       out = n.as<double>();
     } catch (const YAML::Exception&) {
@@ -128,28 +162,37 @@ class Decoder {
   template <class S, std::enable_if_t<std::is_class_v<S>, int> = 0>
   void Decode(const YAML::Node& n, const std::string& path, S& out) const {
     if (n.IsNull()) return;  // an empty section keeps its defaults
-    std::vector<std::string> known;
-    S::Fields(out, [&](const char* key, auto&) { known.emplace_back(key); });
+    static const std::vector<std::string> known = [&] {
+      std::vector<std::string> keys;
+      S::Fields(out, [&](const char* key, auto&) { keys.emplace_back(key); });
+      return keys;
+    }();
     CheckKeys(n, path, known);
+    // The map's entries once (each lookup by key would walk them all; yaml-cpp's also formats the missing key), then
+    // each field's value in Fields order. CheckKeys made every key a scalar, given once.
+    std::vector<std::pair<const std::string*, YAML::Node>> entries;
+    for (const auto& kv : n) entries.emplace_back(&kv.first.Scalar(), kv.second);
     S::Fields(out, [&](const char* key, auto& field) {
-      const YAML::Node& cn = n;
-      const YAML::Node child = cn[key];
-      if (child) Decode(child, JoinPath(path, key), field);
+      for (const auto& [k, v] : entries) {
+        if (*k == key) return Decode(v, JoinPath(path, key), field);
+      }
     });
   }
 
   /// Checks that `n` is a map whose keys are plain, distinct and in `known` (or tolerated, with a warning).
   void CheckKeys(const YAML::Node& n, const std::string& path, const std::vector<std::string>& known) const {
     if (!n.IsMap()) Fail(path, "expected a map of keys");
-    std::vector<std::string> seen;
+    std::vector<const std::string*> seen;  // the keys' own text, in the nodes
     for (const auto& kv : n) {
       if (!kv.first.IsScalar()) FailAt(kv.first, path, "a key must be a plain name, not a list or map");
-      const std::string key = kv.first.Scalar();
-      const std::string sub = JoinPath(path, key);
+      const std::string& key = kv.first.Scalar();
       // yaml-cpp keeps the first of two equal keys; a silent pick is worse than an error.
-      if (std::find(seen.begin(), seen.end(), key) != seen.end()) FailAt(kv.first, sub, "the key is given twice");
-      seen.push_back(key);
+      if (std::any_of(seen.begin(), seen.end(), [&](const std::string* k) { return *k == key; })) {
+        FailAt(kv.first, JoinPath(path, key), "the key is given twice");
+      }
+      seen.push_back(&key);
       if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+      const std::string sub = JoinPath(path, key);
       const std::optional<std::string> user = tolerated_ ? tolerated_(sub) : std::nullopt;
       if (!user) {
         std::vector<std::string> suggest = known;
@@ -163,6 +206,8 @@ class Decoder {
  private:
   long long DecodeInteger(const YAML::Node& n, const std::string& path) const {
     if (!n.IsScalar()) Fail(path, "expected an integer");
+    long long v = 0;
+    if (ParsePlainInteger(n.Scalar(), &v)) return v;
     try {
       return n.as<long long>();
     } catch (const YAML::Exception&) {
