@@ -109,7 +109,9 @@ xquad_layer(disturbance FOLDERS src/disturbance
                     src/disturbance/disturbance_registry.cpp
             PUBLIC xquad_model xquad_config)
 # scenario: a whole run's config from YAML and --set, decoded through the registries.
-xquad_layer(scenario FOLDERS src/scenario SOURCES src/scenario/scenario.cpp src/scenario/plugin.cpp
+xquad_layer(scenario FOLDERS src/scenario
+            SOURCES src/scenario/scenario.cpp src/scenario/scenario_steps.cpp src/scenario/scenario_variants.cpp
+                    src/scenario/plugin.cpp
             PUBLIC xquad_config xquad_model xquad_plant xquad_control xquad_disturbance)
 # metrics: error metrics computed as a run goes.
 xquad_layer(metrics FOLDERS src/metrics SOURCES src/metrics/metrics.cpp PRIVATE xquad_config)

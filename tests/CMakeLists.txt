@@ -20,6 +20,7 @@ set(XQUAD_TESTS
   pd_test
   metrics_test
   scenario_test
+  scenario_variants_test
   simulation_test
   csv_test
   output_dir_test

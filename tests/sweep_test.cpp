@@ -186,6 +186,29 @@ TEST(Sweep, ASharedFileLoadKeepsNothingOfTheLoadBefore) {
   }
 }
 
+// sweep.json's fingerprint is FNV-1a 64 of every case's resolved scenario as a fresh load gives it (its JSON text
+// and a newline): the sections that the cases share are the fresh loads' to the byte.
+TEST(Sweep, FingerprintHashesTheFreshLoadOfEveryCase) {
+  const TempDir dir;
+  const std::string path = dir.Write("s.yaml", "base: " + kBase +
+                                                   "\n"
+                                                   "set: {duration_s: 0.01, controller.type: pd_afc}\n"
+                                                   "grid:\n"
+                                                   "  disturbance.waveform: [sine, square]\n"
+                                                   "  controller.afc.csens: [0, 0.18]\n"
+                                                   "  model.mass_kg: [1.05, 1.2]\n");
+  const Sweep sweep = LoadSweep(path);
+  RunSweep(sweep, Quiet(dir / "out", 1), nullptr);
+  std::uint64_t h = 1469598103934665603ULL;
+  for (long long i = 0; i < CaseCount(sweep); ++i) {
+    for (const char c : ScenarioToJson(LoadScenario(sweep.base_path, CaseOverrides(sweep, i))).dump() + "\n") {
+      h ^= static_cast<unsigned char>(c);
+      h *= 1099511628211ULL;
+    }
+  }
+  EXPECT_EQ(nlohmann::json::parse(ReadTextFile(dir / "out/sweep.json"))["fingerprint"], fmt::format("{:016x}", h));
+}
+
 // The copies do not keep line and column; an error still names them, as a fresh load does.
 TEST(Sweep, AnErrorOfASharedFileLoadIsStillLocated) {
   const TempDir dir;

@@ -183,5 +183,31 @@ TEST(YamlTree, ChangingACloneLeavesTheOriginal) {
   EXPECT_EQ(YAML::Dump(copy.root()), "a: {b: 5, c: {d: 2, e: 3}}\nx: 4");
 }
 
+TEST(YamlTree, SubsetCopiesTheKeptTopLevelKeysWithTheirSources) {
+  YamlTree t = YamlTree::Parse("a: {b: 1}\nc: 2\nd: [3]\n", "f.yaml");
+  t.Set("d", "[4]");
+  YamlTree sub = t.Subset([](const std::string& key) { return key != "c"; });
+  EXPECT_EQ(YAML::Dump(sub.root()), "a: {b: 1}\nd: [4]");
+  EXPECT_EQ(sub.Where("d"), "--set");
+  EXPECT_TRUE(sub.FromOverride("d"));
+  EXPECT_EQ(sub.FileOf("a.b"), "f.yaml");
+  sub.Set("a.b", "7");
+  EXPECT_EQ(t.root()["a"]["b"].as<int>(), 1);  // a copy
+}
+
+// In place: the same node, now the new text, tagged as the parser tags a plain scalar; only over a scalar.
+TEST(YamlTree, SetScalarChangesTheScalarInPlace) {
+  YamlTree t = YamlTree::Parse("a: {b: '1', c: [2]}\n", "f.yaml");
+  const YAML::Node b = t.Find("a.b");
+  ASSERT_TRUE(t.SetScalar("a.b", "0.5", "sweep.yaml:3:4"));
+  EXPECT_EQ(b.Scalar(), "0.5");
+  EXPECT_EQ(b.Tag(), YAML::Load("0.5").Tag());
+  EXPECT_EQ(t.Where("a.b"), "sweep.yaml:3:4");
+  EXPECT_TRUE(t.SetScalar("a.c.0", "3", "--set"));
+  EXPECT_FALSE(t.SetScalar("a.c", "3", "--set"));  // a list
+  EXPECT_FALSE(t.SetScalar("a.x", "3", "--set"));  // absent
+  EXPECT_EQ(YAML::Dump(t.root()), "a: {b: 0.5, c: [3]}");
+}
+
 }  // namespace
 }  // namespace xquad

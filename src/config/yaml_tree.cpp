@@ -75,6 +75,38 @@ void YamlTree::Set(const std::string& key_path, const std::string& yaml_value, c
   SetNode(key_path, value, source);
 }
 
+void YamlTree::Set(const std::string& key_path, const YAML::Node& value, const std::string& source) {
+  const std::vector<std::string> parts = SplitPath(key_path);
+  for (const std::string& p : parts) {
+    if (p.empty()) throw InputError(fmt::format("error: {}: '{}': empty part in the key path", source, key_path));
+  }
+  if (parts.empty()) throw InputError(fmt::format("error: {}: expected key.path=value", source));
+  SetNode(key_path, value, source);
+}
+
+bool YamlTree::SetScalar(const std::string& key_path, const std::string& text, const std::string& source) {
+  YAML::Node node = Find(key_path);
+  if (!node.IsScalar()) return false;
+  node = text;  // the node's own data: Node's operator= of a string sets its scalar
+  node.SetTag("?");  // as the parser tags a plain scalar
+  for (auto it = sources_.begin(); it != sources_.end();) {
+    it = IsPrefix(key_path, it->first) ? sources_.erase(it) : std::next(it);
+  }
+  sources_[key_path] = {source, false};
+  return true;
+}
+
+YamlTree YamlTree::Subset(const std::function<bool(const std::string& key)>& keep) const {
+  YamlTree t;
+  t.source_ = source_;
+  t.sources_ = sources_;
+  t.root_ = YAML::Node(YAML::NodeType::Map);
+  for (const auto& kv : root_) {
+    if (kv.first.IsScalar() && keep(kv.first.Scalar())) t.root_[kv.first.Scalar()] = YAML::Clone(kv.second);
+  }
+  return t;
+}
+
 void YamlTree::SetNode(const std::string& key_path, const YAML::Node& value, const std::string& source) {
   // A map given where a map is merges into it key by key, so `controller.roll={kp: 0.1}` keeps roll's kd.
   if (value.IsMap() && Find(key_path).IsMap()) {

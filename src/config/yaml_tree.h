@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <functional>
 #include <map>
 #include <string>
 
@@ -24,6 +25,15 @@ class YamlTree {
   /// anything else, and null for a list entry, replaces the value.
   /// `source` names it in errors about that value ("--set", or FILE:LINE:COL where the override was written).
   void Set(const std::string& key_path, const std::string& yaml_value, const std::string& source = "--set");
+  /// Set with the value already parsed; the tree takes `value` itself (give it a copy that nothing else changes).
+  void Set(const std::string& key_path, const YAML::Node& value, const std::string& source);
+  /// Set of `text`, which the caller knows YAML reads as a plain scalar of that same text, over the scalar that
+  /// key_path holds, in place (a tree set again and again does not grow); false, changing nothing, when key_path
+  /// holds no scalar.
+  bool SetScalar(const std::string& key_path, const std::string& text, const std::string& source);
+  /// A deep copy of the top-level keys for which `keep(key)` holds, the others left out, with their sources.
+  /// A key that is not a scalar is left out.
+  YamlTree Subset(const std::function<bool(const std::string& key)>& keep) const;
   /// Replaces the subtree at a top-level key with `other`'s root, keeping other's source for it.
   void Graft(const std::string& key, const YamlTree& other);
 

@@ -176,6 +176,12 @@ const char* DefaultScenarioYaml();
 /// The fully resolved scenario as JSON (every key, defaults included).
 nlohmann::ordered_json ScenarioToJson(const Scenario& s);
 
+/// The top-level keys of ScenarioToJson(s), in order.
+std::vector<std::string> ScenarioJsonKeys(const Scenario& s);
+
+/// The value of ScenarioToJson(s) at the top-level `key`, one of ScenarioJsonKeys(s).
+nlohmann::ordered_json ScenarioJsonSection(const Scenario& s, const std::string& key);
+
 /// Physics steps between control updates: 1, or round(1 / (rate_Hz dt_s)) when controller.rate_Hz is set.
 long long ControlPeriodSteps(const Scenario& s);
 

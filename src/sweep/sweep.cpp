@@ -22,6 +22,7 @@
 #include "io/output_dir.h"
 #include "io/progress.h"
 #include "io/text_file.h"
+#include "scenario/scenario_variants.h"
 #include "sim/parallel_for.h"
 #include "sweep/journal.h"
 #include "xquad/version.h"
@@ -60,11 +61,12 @@ std::vector<std::string> SweepMetricColumns() {
 
 namespace {
 
-// FNV-1a 64 of every case's fully resolved scenario: two shards merge only if they ran the same cases.
-std::string SweepFingerprint(const std::vector<Scenario>& scenarios) {
+// FNV-1a 64 of every case's fully resolved scenario (its ScenarioToJson text and a newline): two shards merge only
+// if they ran the same cases.
+std::string SweepFingerprint(const std::vector<Scenario>& scenarios, const ScenarioVariants& variants) {
   std::uint64_t h = 1469598103934665603ULL;
   for (const Scenario& s : scenarios) {
-    for (const char c : ScenarioToJson(s).dump() + "\n") {
+    for (const char c : variants.JsonText(s) + "\n") {
       h ^= static_cast<unsigned char>(c);
       h *= 1099511628211ULL;
     }
@@ -170,14 +172,26 @@ std::vector<std::string> CaseValues(const Sweep& s, long long index) {
   return v;
 }
 
-std::vector<Override> CaseOverrides(const Sweep& s, long long index) {
-  std::vector<Override> o = s.set;
+namespace {
+
+// The grid's overrides of case `index`, each with its source.
+std::vector<Override> GridOverrides(const Sweep& s, long long index) {
+  std::vector<Override> o;
   const std::vector<size_t> k = CaseIndices(s, index);
   for (size_t j = 0; j < s.grid.size(); ++j) {
     const GridAxis& g = s.grid[j];
     // The value's own place in the file, so that an error about it points there.
     o.push_back({g.key_path, g.values[k[j]], k[j] < g.sources.size() ? g.sources[k[j]] : std::string("sweep grid")});
   }
+  return o;
+}
+
+}  // namespace
+
+std::vector<Override> CaseOverrides(const Sweep& s, long long index) {
+  std::vector<Override> o = s.set;
+  const std::vector<Override> grid = GridOverrides(s, index);
+  o.insert(o.end(), grid.begin(), grid.end());
   return o;
 }
 
@@ -215,10 +229,13 @@ SweepSummary RunSweep(const Sweep& sweep, const SweepOptions& opt, const std::at
     throw InputError(fmt::format("error: sweep {}: {} cases, more than {}", sweep.name, n, kMaxSweepCases));
   std::vector<Scenario> scenarios;
   scenarios.reserve(static_cast<size_t>(n));
-  ScenarioFiles files;  // the base scenario and its model, parsed once for every case
+  // The base scenario, its model and `set` resolved once; each case decodes only the sections its grid keys reach.
+  std::vector<std::string> grid_keys;
+  for (const GridAxis& g : sweep.grid) grid_keys.push_back(g.key_path);
+  ScenarioVariants variants(sweep.base_path, sweep.set, grid_keys);
   for (long long i = 0; i < n; ++i) {
     try {
-      scenarios.push_back(LoadScenario(sweep.base_path, CaseOverrides(sweep, i), &files));
+      scenarios.push_back(variants.Load(GridOverrides(sweep, i)));
     } catch (const InputError& e) {
       throw InputError(fmt::format("{} (sweep case {})", e.what(), i));
     }
@@ -231,7 +248,7 @@ SweepSummary RunSweep(const Sweep& sweep, const SweepOptions& opt, const std::at
   const std::string out_dir = opt.out_dir.empty() ? (fs::path("results") / sweep.name).string() : opt.out_dir;
   // A bad --out, or another sweep writing there, fails here, before hours of runs.
   OutputDir out(out_dir, "--out", Staging::kResumable);
-  const std::string fingerprint = SweepFingerprint(scenarios);
+  const std::string fingerprint = SweepFingerprint(scenarios, variants);
   SweepJournal journal(out.staging_dir(), ResumeIdentity(sweep, fingerprint, opt), opt.resume, out_dir);
 
   std::vector<long long> todo;
