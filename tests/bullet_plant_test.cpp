@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <thread>
+#include <vector>
 
 #include "model/attitude.h"
+#include "model/extra_body.h"
 
 namespace xquad {
 namespace {
@@ -162,6 +165,51 @@ TEST(BulletPlant, SetMassPropertiesScalesTheResponse) {
   EXPECT_LT((alpha - want).norm(), 1e-9 * want.norm()) << alpha.transpose();
   EXPECT_LT((alpha_doubled - 0.5 * want).norm(), 1e-9 * 0.5 * want.norm()) << alpha_doubled.transpose();
   EXPECT_LT((alpha_doubled - 0.5 * alpha).norm(), 1e-9 * 0.5 * alpha.norm());
+}
+
+// Every number of the states a free airframe with a sphere on a rod passes through in `steps` steps of an uneven
+// input: the rod swings and the joint works.
+std::vector<double> SwingTrace(int steps) {
+  BulletPlant plant(Airframe{}, Translation::kFree);
+  ExtraBody sphere;
+  sphere.mass_kg = 0.1;
+  sphere.radius_m = 0.02;
+  sphere.p_BA_B = {0.0, 0.0, -0.05};
+  sphere.p_SA_S = {0.0, 0.0, 0.5};
+  sphere.q_WS = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()));
+  const int i = plant.AddBody(sphere);
+  PlantInput in;
+  in.w_radps = Speeds(950.0, 930.0, 955.0, 940.0);
+  std::vector<double> trace;
+  for (int k = 0; k < steps; ++k) {
+    plant.Step(in, kDt);
+    const RigidState& s = plant.state();
+    const ExtraBodyState b = plant.body_state(i);
+    for (const double v : {s.q_WB.w(), s.q_WB.x(), s.q_WB.y(), s.q_WB.z()}) trace.push_back(v);
+    for (const Eigen::Vector3d& v : {s.w_WB_B, s.p_WB_W, s.v_WB_W, b.p_WS_W, b.v_WS_W, b.f_A_W}) {
+      trace.insert(trace.end(), v.data(), v.data() + 3);
+    }
+  }
+  return trace;
+}
+
+// A thread keeps Bullet's collision dispatcher from world to world: a world made after others (jointed and plain)
+// runs bit for bit as the first one of a fresh thread did.
+TEST(BulletPlant, AWorldAfterOthersRunsAsTheFirstOneDid) {
+  std::vector<double> first, again;
+  std::thread([&] {
+    first = SwingTrace(500);
+    {
+      BulletPlant plain(Airframe{}, Translation::kLocked);
+      PlantInput in;
+      in.w_radps = Speeds(960.0, 900.0, 960.0, 900.0);
+      for (int k = 0; k < 100; ++k) plain.Step(in, kDt);
+    }
+    SwingTrace(200);
+    again = SwingTrace(500);
+  }).join();
+  ASSERT_EQ(first.size(), again.size());
+  for (size_t k = 0; k < first.size(); ++k) ASSERT_EQ(first[k], again[k]) << "number " << k;
 }
 
 }  // namespace

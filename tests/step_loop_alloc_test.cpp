@@ -56,9 +56,12 @@ void* CountingMalloc(size_t n) {
 namespace xquad {
 namespace {
 
+// Allocations of a run after a first one on this thread: a thread's first Bullet world also builds the collision
+// dispatcher that the thread keeps for its next worlds (set-up, but once per thread, not per run).
 long long AllocationsOfARun(const std::string& scenario, double duration_s, bool log, std::vector<Override> sets = {}) {
   sets.push_back({"duration_s", std::to_string(duration_s)});
   const Scenario s = LoadScenario(std::string(XQUAD_SOURCE_DIR) + "/scenarios/paper/" + scenario + ".yaml", sets);
+  Simulate(s, nullptr);
   const std::string path =
       (std::filesystem::temp_directory_path() / ("xquad_alloc_test_" + std::to_string(::getpid()) + ".csv")).string();
   CsvWriter csv(path);

@@ -4,6 +4,7 @@
 #include <BulletDynamics/MLCPSolvers/btMLCPSolver.h>
 
 #include <deque>
+#include <memory>
 #include <vector>
 
 #include "config/demand.h"
@@ -12,10 +13,36 @@
 
 namespace xquad {
 
-// Everything Bullet, owned here; destroyed in reverse order of construction.
+namespace {
+
+// The collision configuration and dispatcher of a world. Building a dispatcher fills its table of collision
+// algorithms for every pair of shape types (36 x 36 entries), which costs more than a one-step run of a sweep; and
+// neither keeps anything of a world once the world's bodies are gone (the dispatcher's manifolds go with their
+// pairs). So a thread keeps the last one for its next world (a test checks that a run after others has the bytes of
+// the first).
+struct Collision {
+  btDefaultCollisionConfiguration config{ContactFreeCollisionInfo()};
+  btCollisionDispatcher dispatcher{&config};
+};
+
+thread_local std::unique_ptr<Collision> spare_collision;
+
+// A thread's spare Collision while a world uses it; back to the spare when the world is gone.
+struct CollisionLease {
+  std::unique_ptr<Collision> c = spare_collision ? std::move(spare_collision) : std::make_unique<Collision>();
+  ~CollisionLease() {
+    if (c->dispatcher.getNumManifolds() == 0) spare_collision = std::move(c);
+  }
+  CollisionLease() = default;
+  CollisionLease(const CollisionLease&) = delete;
+  CollisionLease& operator=(const CollisionLease&) = delete;
+};
+
+}  // namespace
+
+// Everything Bullet, owned here; destroyed in reverse order of construction (the lease last).
 struct BulletPlant::World {
-  btDefaultCollisionConfiguration collision_config{ContactFreeCollisionInfo()};
-  btCollisionDispatcher dispatcher{&collision_config};
+  CollisionLease collision;
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
   // With a joint: a tilted rod couples the joint's three rows through an effective-mass matrix of condition
@@ -23,7 +50,7 @@ struct BulletPlant::World {
   // after 10 iterations (and 20 % after 200); a direct (Dantzig) solve of the rows is exact.
   btDantzigSolver dantzig;
   btMLCPSolver direct{&dantzig};
-  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
+  btDiscreteDynamicsWorld world{&collision.c->dispatcher, &broadphase, &solver, &collision.c->config};
   btEmptyShape shape;  // no contacts: the body only needs mass and inertia
   std::unique_ptr<btRigidBody> body;
   // Joined bodies (AddBody), their joints to `body` and the joints' force feedback; deques keep addresses.
