@@ -4,7 +4,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "config/input_error.h"
 #include "io/result_folder.h"
@@ -31,6 +33,31 @@ TEST(SweepJournal, FinishedCasesComeBackOnResume) {
   EXPECT_TRUE(j.Has(0) && j.Has(3) && !j.Has(1));
   EXPECT_EQ(j.Entry(0).status, "diverged");
   EXPECT_EQ(j.Entry(3).row, "3,a,ok,1");
+}
+
+// A row with a quoted CSV field, a backslash, a tab and UTF-8 comes back as it was written; each line is the JSON
+// object nlohmann writes for it.
+TEST(SweepJournal, RowsWithQuotesBackslashesAndUtf8ComeBackWhole) {
+  const test::TempDir tmp;
+  const std::vector<std::string> rows = {"0,\"a,b\",ok,1", "1,c:\\dir\\x,ok,2", "2,tab\there,ok,3",
+                                         "3,\u00b0C \"\"q\"\",ok,4"};
+  {
+    SweepJournal j(tmp.path().string(), Identity(), false, "out");
+    for (size_t i = 0; i < rows.size(); ++i) j.Record(static_cast<long long>(i), {"ok", rows[i]});
+  }
+  std::ifstream in(tmp / kSweepJournal);
+  std::string line;
+  std::getline(in, line);  // the header
+  for (size_t i = 0; i < rows.size(); ++i) {
+    ASSERT_TRUE(std::getline(in, line));
+    nlohmann::ordered_json want;
+    want["case"] = i;
+    want["status"] = "ok";
+    want["row"] = rows[i];
+    EXPECT_EQ(line, want.dump());
+  }
+  SweepJournal j(tmp.path().string(), Identity(), true, "out");
+  for (size_t i = 0; i < rows.size(); ++i) EXPECT_EQ(j.Entry(static_cast<long long>(i)).row, rows[i]);
 }
 
 TEST(SweepJournal, ATornLastLineIsDroppedAndWrittenOver) {

@@ -82,10 +82,11 @@ void SyncPath(const fs::path& p, const std::string& named_by, const std::string&
   ::close(fd);
 }
 
-// Every file and folder under `dir`, then `dir` itself.
+// Every file and folder under `dir`, then `dir` itself; not a sweep's journal, which goes once the folder is swapped in.
 void SyncTree(const fs::path& dir, const std::string& named_by, const std::string& dir_named) {
   std::error_code ec;
   for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    if (it->path() == dir / kSweepJournal) continue;
     if (!it->is_symlink(ec) && (it->is_regular_file(ec) || it->is_directory(ec))) {
       SyncPath(it->path(), named_by, dir_named);
     }

@@ -60,12 +60,18 @@ std::string Changes(const Json& header, const SweepIdentity& id) {
   return changes;
 }
 
+[[noreturn]] void ThrowUnwritable(const std::string& path) {
+  throw EnvironmentError(fmt::format("{}: cannot write the sweep journal: {}", path, std::strerror(errno)));
+}
+
 void WriteAll(int fd, const std::string& text, const std::string& path) {
   // One write() for the whole line: a kill leaves it whole or absent (a torn tail is dropped on reading).
   const ssize_t n = ::write(fd, text.data(), text.size());
-  if (n != static_cast<ssize_t>(text.size()) || ::fdatasync(fd) != 0) {
-    throw EnvironmentError(fmt::format("{}: cannot write the sweep journal: {}", path, std::strerror(errno)));
-  }
+  if (n != static_cast<ssize_t>(text.size())) ThrowUnwritable(path);
+}
+
+void Sync(int fd, const std::string& path) {
+  if (::fdatasync(fd) != 0) ThrowUnwritable(path);
 }
 
 // The journal's bytes; EnvironmentError naming it when it cannot be read (a folder in its place, an I/O error).
@@ -79,6 +85,26 @@ std::string ReadJournal(const std::string& path) {
   if (fd >= 0) ::close(fd);
   if (n < 0) throw EnvironmentError(fmt::format("{}: cannot read the sweep journal: {}", path, std::strerror(e)));
   return text;
+}
+
+// `text` as a JSON string, as dump() writes it: printable ASCII needs only `"` and `\` escaped (a row of
+// results.csv is mostly that, and cheaper so than through the library); anything else goes through the library.
+std::string JsonString(const std::string& text) {
+  std::string out;
+  out.reserve(text.size() + 8);
+  out.push_back('"');
+  size_t from = 0;  // text[from..i) is still to be copied
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c < 0x20 || c > 0x7e) return Json(text).dump();
+    if (c != '"' && c != '\\') continue;
+    out.append(text, from, i - from);
+    out.push_back('\\');
+    from = i;
+  }
+  out.append(text, from, std::string::npos);
+  out.push_back('"');
+  return out;
 }
 
 }  // namespace
@@ -151,6 +177,7 @@ SweepJournal::SweepJournal(const std::string& staging_dir, const SweepIdentity& 
     throw EnvironmentError(fmt::format("{}: cannot write the sweep journal: {}", path_, std::strerror(errno)));
   }
   if (good == 0) WriteAll(fd_, HeaderJson(id).dump() + "\n", path_);
+  last_sync_ = std::chrono::steady_clock::now();
 }
 
 SweepJournal::~SweepJournal() {
@@ -170,12 +197,18 @@ const JournalEntry& SweepJournal::Entry(long long index) const {
 }
 
 void SweepJournal::Record(long long index, const JournalEntry& entry) {
-  Json line;
-  line["case"] = index;
-  line["status"] = entry.status;
-  line["row"] = entry.row;
+  // {"case":N,"status":...,"row":...} as dump() writes the object.
+  const std::string line = fmt::format("{{\"case\":{},\"status\":{},\"row\":{}}}\n", index, JsonString(entry.status),
+                                       JsonString(entry.row));
   const std::lock_guard<std::mutex> lock(mutex_);
-  WriteAll(fd_, line.dump() + "\n", path_);
+  WriteAll(fd_, line, path_);
+  // A kill loses no written line (the kernel holds it); a sync guards against a crash of the machine. One per case
+  // would cost more than a short case itself: the first case finished kSyncInterval after the last sync syncs.
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_sync_ >= kSyncInterval) {
+    Sync(fd_, path_);
+    last_sync_ = now;
+  }
   finished_[index] = entry;
   TestKillPoint("journaled");  // a case on disk, the sweep not finished
 }

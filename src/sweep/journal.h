@@ -3,8 +3,12 @@
 // resumes with `--resume` from the cases it had finished, and ends with the same bytes as an uninterrupted one.
 //
 // JSON Lines: a header {"xquad_sweep_journal": 1, "fingerprint": ..., and the parts it hashes}, then one
-// {"case": N, "status": ..., "row": <the results.csv line>} per finished case, written whole and synced.
+// {"case": N, "status": ..., "row": <the results.csv line>} per finished case, each written whole with one write
+// (a kill of the program loses none). It is synced to the disk by the first case that finishes kSyncInterval or
+// more after the journal was opened or last synced: a crash of the machine loses at most the cases that finished
+// within kSyncInterval of that moment, which a resume runs again.
 
+#include <chrono>
 #include <map>
 #include <mutex>
 #include <string>
@@ -48,12 +52,17 @@ class SweepJournal {
   bool Has(long long index) const;
   /// The finished case `index` (must be Has).
   const JournalEntry& Entry(long long index) const;
-  /// Appends a finished case and syncs it; safe from several threads.
+  /// Appends a finished case, and syncs the journal when its last sync is kSyncInterval old; safe from several
+  /// threads.
   void Record(long long index, const JournalEntry& entry);
+
+  /// Least time between two syncs of the journal.
+  static constexpr std::chrono::seconds kSyncInterval{1};
 
  private:
   std::string path_;
   int fd_ = -1;
+  std::chrono::steady_clock::time_point last_sync_;  // or when the journal was opened
   long long resumed_ = 0;
   mutable std::mutex mutex_;
   std::map<long long, JournalEntry> finished_;

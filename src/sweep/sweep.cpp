@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -12,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <utility>
@@ -203,23 +205,55 @@ std::vector<std::string> ResultsColumns(const Sweep& s) {
   return c;
 }
 
+namespace {
+
+// ",v": a metric as FormatShortest writes it, an empty optional as nothing; appended in place, a row has 40 of them.
+void AppendNumber(std::string* row, double v) {
+  char buf[32];
+  row->push_back(',');
+  row->append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+void AppendNumber(std::string* row, const std::optional<double>& v) {
+  if (v) {
+    AppendNumber(row, *v);
+  } else {
+    row->push_back(',');
+  }
+}
+void AppendCount(std::string* row, long long v) {
+  char buf[24];
+  row->push_back(',');
+  row->append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+
+}  // namespace
+
 std::string ResultsRow(const Sweep& s, long long index, const RunResult& r) {
   std::string row = std::to_string(index);
   for (const std::string& v : CaseValues(s, index)) row += "," + CsvField(v);
-  row += fmt::format(",{}", RunStatusName(r.status));
+  row += ',';
+  row += RunStatusName(r.status);
   for (const AxisMetrics* m : {&r.roll, &r.pitch, &r.yaw}) {
-    row += fmt::format(",{},{},{},{},{}", FormatShortest(m->max_abs_error_rad), FormatShortest(m->rms_error_rad),
-                       ShortestOrEmpty(m->settling_time_s), ShortestOrEmpty(m->settling_to_final_s),
-                       ShortestOrEmpty(m->steady_state_error_rad));
+    AppendNumber(&row, m->max_abs_error_rad);
+    AppendNumber(&row, m->rms_error_rad);
+    AppendNumber(&row, m->settling_time_s);
+    AppendNumber(&row, m->settling_to_final_s);
+    AppendNumber(&row, m->steady_state_error_rad);
   }
-  row += fmt::format(",{},{},{},{},{}", FormatShortest(r.rotor_rms_deviation_radps), r.saturated_steps,
-                     ShortestOrEmpty(r.tau_est_rms_error_x_Nm), ShortestOrEmpty(r.tau_est_rms_error_y_Nm), r.steps);
+  AppendNumber(&row, r.rotor_rms_deviation_radps);
+  AppendCount(&row, r.saturated_steps);
+  AppendNumber(&row, r.tau_est_rms_error_x_Nm);
+  AppendNumber(&row, r.tau_est_rms_error_y_Nm);
+  AppendCount(&row, r.steps);
   for (const AxisMetrics* m : {&r.roll, &r.pitch, &r.yaw}) {
-    row += fmt::format(",{},{}", FormatShortest(m->iae_rad_s), FormatShortest(m->itae_rad_s2));
+    AppendNumber(&row, m->iae_rad_s);
+    AppendNumber(&row, m->itae_rad_s2);
   }
-  row += fmt::format(",{},{},{},{},{},{},{}", FormatShortest(r.time_saturated_s), FormatShortest(r.tau_rms_Nm[0]),
-                     FormatShortest(r.tau_rms_Nm[1]), FormatShortest(r.tau_rms_Nm[2]),
-                     ShortestOrEmpty(r.position_max_error_m), ShortestOrEmpty(r.position_rms_error_m), r.delay_steps);
+  AppendNumber(&row, r.time_saturated_s);
+  for (const double tau : r.tau_rms_Nm) AppendNumber(&row, tau);
+  AppendNumber(&row, r.position_max_error_m);
+  AppendNumber(&row, r.position_rms_error_m);
+  AppendCount(&row, r.delay_steps);
   return row;
 }
 
