@@ -273,12 +273,19 @@ nlohmann::ordered_json MeasureBench(const BenchOptions& opt, const std::atomic<i
   report["log_rows"] = setup.log_rows;
 
   // Sweep: the wall time per case of a sweep of one-step cases at -j 1, less the one step (at the Bullet
-  // loop's rate of the same repetition).
-  report["sweep_case_overhead_s"] =
-      NumberOrNull(PairedMedian(runs_of("sweep_case"), runs_of("bullet"), [&](const auto& s, const auto& b) {
-        return WallPerIteration(s) / setup.sweep_cases - WallPerIteration(b) / static_cast<double>(setup.steps_per_run);
-      }));
+  // loop's rate of the same repetition); and what a sweep costs once: a one-case sweep less its case.
+  const auto step_s = [&](const auto& b) { return WallPerIteration(b) / static_cast<double>(setup.steps_per_run); };
+  const auto case_s = [&](const auto& s, const auto& b) { return WallPerIteration(s) / setup.sweep_cases - step_s(b); };
+  report["sweep_case_overhead_s"] = NumberOrNull(PairedMedian(runs_of("sweep_case"), runs_of("bullet"), case_s));
   report["sweep_cases"] = setup.sweep_cases;
+  const auto fixed = runs_of("sweep_fixed");
+  const auto sweeps = runs_of("sweep_case");
+  const auto bullets = runs_of("bullet");
+  std::vector<double> fixed_s;
+  for (size_t i = 0; i < std::min({fixed.size(), sweeps.size(), bullets.size()}); ++i) {
+    fixed_s.push_back(WallPerIteration(fixed[i]) - case_s(sweeps[i], bullets[i]) - step_s(bullets[i]));
+  }
+  report["sweep_fixed_s"] = NumberOrNull(fixed_s.empty() ? NAN : Median(fixed_s));
   report["render_fps"] = NumberOrNull(rate("render"));
   if (details.contains("render")) {
     details["render"]["width"] = kRenderWidth;
@@ -343,9 +350,9 @@ std::string BenchTable(const nlohmann::ordered_json& r) {
   }
   out += fmt::format(
       "\nlogging, process CPU time per number written: {:.1f} ns; std::to_chars alone: {:.1f} ns (ratio {:.2f}; "
-      "{} columns)\nsweep, time per case beyond its steps (-j 1): {:.3f} ms\n",
+      "{} columns)\nsweep, time per case beyond its steps (-j 1): {:.3f} ms; once per sweep: {:.1f} ms\n",
       num("logging_ns_per_number"), num("to_chars_ns_per_number"), num("logging_vs_to_chars_ratio"),
-      r["log_columns"].get<int>(), 1e3 * num("sweep_case_overhead_s"));
+      r["log_columns"].get<int>(), 1e3 * num("sweep_case_overhead_s"), 1e3 * num("sweep_fixed_s"));
   out += fmt::format("render_fps {:.1f}: frames of `xquad render` drawn per second at {}x{}, encoding excluded\n",
                      num("render_fps"), kRenderWidth, kRenderHeight);
   std::string load;

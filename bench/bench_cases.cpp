@@ -18,8 +18,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Cases of the sweep that measures what a case costs beyond its steps: each runs one step.
-constexpr int kSweepCases = 50;
+// Cases of the sweep that measures what a case costs beyond its steps: each runs one step. Enough that what the
+// sweep costs once (its result folder synced to the disk and swapped in, a few ms on a busy disk) weighs little.
+constexpr int kSweepCases = 1000;
 
 void ThrowIfStopped(const std::atomic<int>* stop) {
   if (stop != nullptr && stop->load() != 0) throw std::runtime_error("interrupted");
@@ -107,18 +108,29 @@ std::vector<BenchCase> MakeBenchCases(const std::string& temp_dir, const std::at
   setup->log_rows = static_cast<long long>(store->values.size()) / std::max(store->columns(), 1);
   setup->sweep_cases = kSweepCases;
 
-  // A sweep of one-step cases: all of a case's time but one step is what the sweep adds.
-  auto sweep = std::make_shared<Sweep>();
-  sweep->name = "bench_case_overhead";
-  sweep->base_path = path;
-  sweep->set = {{"duration_s", "0.001", "bench"}};
-  GridAxis kp{"controller.roll.kp", {}, {}};
-  for (int i = 0; i < kSweepCases; ++i) kp.values.push_back(std::to_string(0.05 + 0.001 * i));
-  sweep->grid = {kp};
+  // A sweep of one-step cases: all of a case's time but one step is what the sweep adds; and the same sweep of one
+  // case, for what a sweep costs once.
+  const auto one_step_sweep = [&](int cases) {
+    auto sweep = std::make_shared<Sweep>();
+    sweep->name = "bench_case_overhead";
+    sweep->base_path = path;
+    sweep->set = {{"duration_s", "0.001", "bench"}};
+    GridAxis kp{"controller.roll.kp", {}, {}};
+    for (int i = 0; i < cases; ++i) kp.values.push_back(std::to_string(0.05 + 0.0001 * i));
+    sweep->grid = {kp};
+    return std::shared_ptr<const Sweep>(std::move(sweep));
+  };
   SweepOptions sweep_opt;
   sweep_opt.out_dir = (fs::path(temp_dir) / "sweep").string();
   sweep_opt.progress = false;
   sweep_opt.figures = false;
+  const auto run_sweep = [stop, sweep_opt](std::shared_ptr<const Sweep> sweep) {
+    return [stop, sweep_opt, sweep = std::move(sweep)] {
+      const SweepSummary r = RunSweep(*sweep, sweep_opt, stop);
+      if (r.interrupted) throw std::runtime_error("interrupted");
+      return r.cases;
+    };
+  };
 
   const auto run = [stop](Scenario s, std::string csv) {
     return [stop, s = std::move(s), csv = std::move(csv)] { return RunOnce(s, csv, stop); };
@@ -150,12 +162,8 @@ std::vector<BenchCase> MakeBenchCases(const std::string& temp_dir, const std::at
          ThrowIfStopped(stop);
          return ToCharsFloor(store->values, store->columns());
        }},
-      {"sweep_case", "cases",
-       [stop, sweep, sweep_opt] {
-         const SweepSummary r = RunSweep(*sweep, sweep_opt, stop);
-         if (r.interrupted) throw std::runtime_error("interrupted");
-         return r.cases;
-       }},
+      {"sweep_case", "cases", run_sweep(one_step_sweep(kSweepCases))},
+      {"sweep_fixed", "cases", run_sweep(one_step_sweep(1))},
   };
 }
 

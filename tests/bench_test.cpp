@@ -113,7 +113,8 @@ TEST(Bench, RunBenchPrintsTheReportAsJson) {
 
 TEST(Bench, ACaseRunAloneCountsItsItems) {
   EXPECT_EQ(RunBenchCase("rigid_plant_only", 2), 30000);  // two runs of the sine case's 15000 steps
-  EXPECT_EQ(RunBenchCase("sweep_case", 1), 50);           // the one-step sweep's cases
+  EXPECT_EQ(RunBenchCase("sweep_case", 1), 1000);         // the one-step sweep's cases
+  EXPECT_EQ(RunBenchCase("sweep_fixed", 1), 1);           // and the same sweep of one case
   EXPECT_EQ(RunBenchCase("bullet", 0), 0);
   EXPECT_THROW(RunBenchCase("no_such_case", 1), InputError);
 }
