@@ -43,7 +43,8 @@ AxisMetricsAccumulator::AxisMetricsAccumulator(double dt_s, double band_rad, siz
     : dt_s_(dt_s),
       band_rad_(band_rad),
       // One second of samples and the one at its start; the tail of a shorter run (10%) is shorter still.
-      ring_(static_cast<size_t>(std::llround(1.0 / dt_s)) + 1),
+      ring_size_(static_cast<size_t>(std::llround(1.0 / dt_s)) + 1),
+      ring_(new double[ring_size_]),
       samples_(block_samples) {}
 
 AxisMetrics AxisMetricsAccumulator::Finish() {
@@ -66,7 +67,7 @@ AxisMetrics AxisMetricsAccumulator::Finish() {
   const long long tail_steps =
       span_s >= 1.0 ? std::llround(1.0 / dt_s_) : std::llround(0.1 * static_cast<double>(last_index));
   const long long first = last_index - std::min(tail_steps, last_index);
-  const long long ring = static_cast<long long>(ring_.size());
+  const long long ring = static_cast<long long>(ring_size_);
   double sum = 0.0;
   for (long long k = first; k <= last_index; ++k) sum += ring_[static_cast<size_t>(k % ring)];
   const double e_final = sum / static_cast<double>(last_index - first + 1);

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -70,8 +71,11 @@ class AxisMetricsAccumulator {
   double sum_abs_ = 0.0;              // Σ |e|
   double sum_k_abs_ = 0.0;            // Σ k·|e|
   long long last_outside_band_ = -1;  // index of the last |e| > band
-  std::vector<double> ring_;          // the last second of samples (at least), oldest overwritten
-  size_t ring_next_ = 0;              // where sample n_ goes: n_ % ring_.size()
+  size_t ring_size_;                  // the last second of samples and one (at least)
+  // The ring, oldest overwritten; not zeroed: only written entries are read, and a short run (a one-step case of a
+  // sweep) writes a few of its thousand.
+  std::unique_ptr<double[]> ring_;
+  size_t ring_next_ = 0;  // where sample n_ goes: n_ % ring_size_
   SampleStore samples_;
 };
 
@@ -91,7 +95,7 @@ inline void AxisMetricsAccumulator::Add(double e) {
   sum_k_abs_ += static_cast<double>(n_) * std::abs(e);
   if (std::abs(e) > band_rad_) last_outside_band_ = n_;
   ring_[ring_next_] = e;  // ring_[k % size] holds sample k; a wrapping index, not a division per sample
-  if (++ring_next_ == ring_.size()) ring_next_ = 0;
+  if (++ring_next_ == ring_size_) ring_next_ = 0;
   samples_.Append(e);
   ++n_;
 }
