@@ -107,6 +107,13 @@ TEST(ScenarioVariants, ModelKeysDecodeTheControllerAgain) {
                     {{"controller.type", "pd_afc"}},
                     {"model.mass_kg", "model.inertia_kgm2"},
                     {{"1.05", "[0.012, 0.012, 0.048]"}, {"2", "[0.02, 0.02, 0.05]"}, {"1.5", "[0.012, 0.012, 0.048]"}}});
+  // pd_afc's decoded config does not depend on the model; indi's does (indi.tau_motor_s defaults to the model's), so
+  // a controller decoded once, for the model as it was before the loads, would show in the JSON.
+  ExpectFreshLoads({"model for indi",
+                    kConstant,
+                    {{"controller.type", "indi"}},
+                    {"model.tau_motor_s"},
+                    {{"0.02"}, {"0.05"}, {"0.03"}}});
 }
 
 // Sections absent from the base (made by the override), top-level keys, a list's entries by index.
