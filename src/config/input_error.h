@@ -1,6 +1,7 @@
 #pragma once
 #include <stdexcept>
 #include <string>
+#include <system_error>
 
 namespace xquad {
 
@@ -16,5 +17,11 @@ class EnvironmentError : public std::runtime_error {
  public:
   explicit EnvironmentError(const std::string& message) : std::runtime_error(message) {}
 };
+
+/// " (why)" when the file system could not look at a path (a name too long, say); "" when it is simply not there.
+inline std::string WhyNotThere(const std::error_code& ec) {
+  if (!ec || ec == std::errc::no_such_file_or_directory) return "";
+  return " (" + ec.message() + ")";
+}
 
 }  // namespace xquad

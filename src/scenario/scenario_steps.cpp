@@ -58,7 +58,7 @@ std::string ExpandModel(YamlTree* tree, ScenarioFiles* files) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) {
     throw InputError(fmt::format("error: {}: model: no model file '{}'{} (looked beside the scenario and in {})", where,
-                                 m.Scalar(), ec ? " (" + ec.message() + ")" : "",
+                                 m.Scalar(), WhyNotThere(ec),
                                  DataDir().empty() ? "found no data folder among " + DataDirSearchText()
                                                    : (fs::path(DataDir()) / "models").string()));
   }

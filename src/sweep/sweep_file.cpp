@@ -143,7 +143,7 @@ class SweepDecoder {
     if (!fs::is_regular_file(file, ec)) {
       Fail(base, "base",
            fmt::format("no file '{}'{} (a relative path starts at the sweep file's folder)", file.string(),
-                       ec ? " (" + ec.message() + ")" : ""));
+                       WhyNotThere(ec)));
     }
     return file.lexically_normal().string();
   }
