@@ -313,14 +313,6 @@ class RenderRunTest : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
   void WriteSummary(const std::string& json) { std::ofstream(dir_ / "summary.json") << json; }
   void WriteCsv(const std::string& text) { std::ofstream(dir_ / "timeseries.csv") << text; }
-  std::string LoadError() {
-    try {
-      LoadRun(dir_.string());
-    } catch (const InputError& e) {
-      return e.what();
-    }
-    return "";
-  }
   std::string ErrorOf(const RenderOptions& opt) {
     try {
       RenderRun(opt, nullptr);
