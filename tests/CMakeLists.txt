@@ -17,6 +17,7 @@ set(XQUAD_TESTS
   controller_registry_test
   reference_test
   bullet_plant_test
+  contact_free_world_test
   pd_test
   metrics_test
   scenario_test
@@ -67,6 +68,7 @@ foreach(t ${XQUAD_TESTS})
   gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60 ${XQUAD_TEST_PROPERTIES})
 endforeach()
 target_link_libraries(step_loop_alloc_test PRIVATE bullet_float64)  # to hook Bullet's allocator
+target_link_libraries(contact_free_world_test PRIVATE bullet_float64)  # against the stock Bullet world
 target_link_libraries(paper_reproduction_test PRIVATE xquad_cli)     # compares with `xquad run`'s RunCommand
 target_link_libraries(bench_test PRIVATE xquad_bench xquad_render)   # MeasureBench, RunBench (render_fps draws)
 target_link_libraries(render_test PRIVATE xquad_render)              # Renderer, PNG, frame timing

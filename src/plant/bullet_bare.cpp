@@ -6,7 +6,8 @@
 namespace xquad {
 
 RigidState RunBareBulletSteps(const Airframe& a, const PlantInput& in, double dt_s, long long steps) {
-  // The world of BulletPlant, built the same way (bullet_plant.cpp).
+  // The world of BulletPlant, built the same way (bullet_plant.cpp), but the stock btDiscreteDynamicsWorld with
+  // its contact phases (BulletPlant's ContactFreeWorld leaves them out): this loop is the yardstick of plain Bullet.
   btDefaultCollisionConfiguration collision_config{ContactFreeCollisionInfo()};
   btCollisionDispatcher dispatcher(&collision_config);
   btDbvtBroadphase broadphase;

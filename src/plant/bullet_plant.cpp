@@ -9,6 +9,7 @@
 
 #include "config/demand.h"
 #include "plant/bullet_common.h"
+#include "plant/contact_free_world.h"
 #include "plant/rotor_wrench.h"
 
 namespace xquad {
@@ -50,7 +51,7 @@ struct BulletPlant::World {
   // after 10 iterations (and 20 % after 200); a direct (Dantzig) solve of the rows is exact.
   btDantzigSolver dantzig;
   btMLCPSolver direct{&dantzig};
-  btDiscreteDynamicsWorld world{&collision.c->dispatcher, &broadphase, &solver, &collision.c->config};
+  ContactFreeWorld world{&collision.c->dispatcher, &broadphase, &solver, &collision.c->config};
   btEmptyShape shape;  // no contacts: the body only needs mass and inertia
   std::unique_ptr<btRigidBody> body;
   // Joined bodies (AddBody), their joints to `body` and the joints' force feedback; deques keep addresses.
