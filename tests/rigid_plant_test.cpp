@@ -150,6 +150,21 @@ TEST(RigidPlant, LockedTranslationKeepsPosition) {
   EXPECT_EQ(plant.state().v_WB_W, Eigen::Vector3d::Zero().eval());
 }
 
+// Locked, p and v are not integrated but given what RK4 would make of them, x + h·0: the same values, and a start
+// at -0 comes out as +0 (IEEE 754: -0 + +0 = +0), so the printed "-0" of a start does not survive a step.
+TEST(RigidPlant, LockedTranslationIsXPlusZero) {
+  RigidPlant plant(AsymmetricAirframe(), Translation::kLocked);
+  RigidState s;
+  s.p_WB_W = Eigen::Vector3d(-0.0, 2.0, -0.0);
+  s.v_WB_W = Eigen::Vector3d(-0.0, 0.0, 0.0);
+  plant.Reset(s);
+  Advance(&plant, NoLoads(), 0.01);
+  EXPECT_FALSE(std::signbit(plant.state().p_WB_W.x()));
+  EXPECT_FALSE(std::signbit(plant.state().p_WB_W.z()));
+  EXPECT_FALSE(std::signbit(plant.state().v_WB_W.x()));
+  EXPECT_EQ(plant.state().p_WB_W.y(), 2.0);
+}
+
 TEST(RigidPlant, SetMassPropertiesScalesTheResponse) {
   // One step from rest under a constant body torque about one principal axis: the rate stays on that axis, so
   // w_B × I w_B is exactly zero and ẇ = τ / I is constant over the step; RK4 is exact for a constant

@@ -14,14 +14,6 @@ void Loads::AddTorque(const BodyTorque& t) {
   torque[static_cast<size_t>(torque_count++)] = t;
 }
 
-Eigen::Vector3d Force_W(const PointForce& f, const Eigen::Matrix3d& R_WB) {
-  return f.frame == ForceFrame::kWorld ? f.f : Eigen::Vector3d(R_WB * f.f);
-}
-
-Eigen::Vector3d Torque_B(const BodyTorque& t, const Eigen::Matrix3d& R_WB) {
-  return t.frame == ForceFrame::kBody ? t.tau : Eigen::Vector3d(R_WB.transpose() * t.tau);
-}
-
 Eigen::Vector3d LoadTorque_B(const Loads& loads, const Eigen::Matrix3d& R_WB) {
   // The sum starts at the first term, not at +0: a lone -0 stays -0, as a single load's torque always logged.
   Eigen::Vector3d tau_B = Eigen::Vector3d::Zero();

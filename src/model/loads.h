@@ -46,10 +46,14 @@ struct Loads {
 };
 
 /// A force's world-frame vector at attitude R_WB [N].
-Eigen::Vector3d Force_W(const PointForce& f, const Eigen::Matrix3d& R_WB);
+inline Eigen::Vector3d Force_W(const PointForce& f, const Eigen::Matrix3d& R_WB) {
+  return f.frame == ForceFrame::kWorld ? f.f : Eigen::Vector3d(R_WB * f.f);
+}
 
 /// A torque's body-frame vector at attitude R_WB [N m].
-Eigen::Vector3d Torque_B(const BodyTorque& t, const Eigen::Matrix3d& R_WB);
+inline Eigen::Vector3d Torque_B(const BodyTorque& t, const Eigen::Matrix3d& R_WB) {
+  return t.frame == ForceFrame::kBody ? t.tau : Eigen::Vector3d(R_WB.transpose() * t.tau);
+}
 
 /// The torque about the centre of mass of all the loads, body axes: Σ p_B × (R_WBᵀ F_W) + Σ τ_B [N m].
 Eigen::Vector3d LoadTorque_B(const Loads& loads, const Eigen::Matrix3d& R_WB);

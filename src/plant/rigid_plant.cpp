@@ -15,11 +15,18 @@ struct Derivative {
   Eigen::Vector3d w_dot{0.0, 0.0, 0.0};       // [rad/s²]
 };
 
-// x + h·d, the quaternion left unnormalised (RK4 stages are not rotations).
+// x + h·d, the quaternion left unnormalised (RK4 stages are not rotations). Locked, ṗ and v̇ are zero and no stage
+// reads p or v: they are carried over, and Step adds the zero once (x + h·0 is x, but -0 becomes +0).
+template <bool kLocked>
 RigidState Advance(const RigidState& x, const Derivative& d, double h) {
   RigidState y;
-  y.p_WB_W = x.p_WB_W + h * d.p_dot;
-  y.v_WB_W = x.v_WB_W + h * d.v_dot;
+  if constexpr (kLocked) {
+    y.p_WB_W = x.p_WB_W;
+    y.v_WB_W = x.v_WB_W;
+  } else {
+    y.p_WB_W = x.p_WB_W + h * d.p_dot;
+    y.v_WB_W = x.v_WB_W + h * d.v_dot;
+  }
   y.q_WB.coeffs() = x.q_WB.coeffs() + h * d.q_dot;
   y.w_WB_B = x.w_WB_B + h * d.w_dot;
   return y;
@@ -42,22 +49,24 @@ Derivative EvaluateComposite(const RigidPlant::Composite& c, double g_mps2, bool
   return d;
 }
 
-Derivative Evaluate(const Airframe& a, const RotorLoads& rotor, bool locked, const Loads& dist, const RigidState& x,
+// Locked, the airframe's own body needs only the loads' torque.
+template <bool kLocked>
+Derivative Evaluate(const Airframe& a, const RotorLoads& rotor, const Loads& dist, const RigidState& x,
                     const RigidPlant::Composite* composite) {
   const Eigen::Matrix3d R_WB = x.q_WB.normalized().toRotationMatrix();
-  const BodyLoads loads = TotalLoads(rotor, dist, R_WB);
-  if (composite != nullptr) return EvaluateComposite(*composite, a.gravity_mps2, locked, loads, x);
+  if (composite != nullptr)
+    return EvaluateComposite(*composite, a.gravity_mps2, kLocked, TotalLoads(rotor, dist, R_WB), x);
   const Eigen::Vector3d I(a.inertia_kgm2[0], a.inertia_kgm2[1], a.inertia_kgm2[2]);  // principal [kg m²]
   const Eigen::Vector3d& w = x.w_WB_B;
 
   Derivative d;
-  if (!locked) {
+  if constexpr (!kLocked) {
     d.p_dot = x.v_WB_W;
-    d.v_dot = loads.f_W / a.mass_kg + Eigen::Vector3d(0.0, 0.0, -a.gravity_mps2);
+    d.v_dot = TotalForce_W(rotor, dist, R_WB) / a.mass_kg + Eigen::Vector3d(0.0, 0.0, -a.gravity_mps2);
   }
   d.q_dot = 0.5 * (x.q_WB * Eigen::Quaterniond(0.0, w.x(), w.y(), w.z())).coeffs();
   // Euler's equations in the principal body frame.
-  d.w_dot = (loads.tau_B - w.cross(I.cwiseProduct(w))).cwiseQuotient(I);
+  d.w_dot = (TotalTorque_B(rotor, dist, R_WB) - w.cross(I.cwiseProduct(w))).cwiseQuotient(I);
   return d;
 }
 
@@ -73,11 +82,17 @@ void RigidPlant::Reset(const RigidState& s) {
 }
 
 void RigidPlant::Step(const PlantInput& in, double dt_s) {
-  const bool locked = translation_ == Translation::kLocked;
   const RotorLoads rotor = SumRotorLoads(rotors_, in.w_radps);  // the speeds are held over the step
   const Composite* composite = composite_ ? &body_ : nullptr;
-  const auto f = [&](const RigidState& x) { return Evaluate(airframe_, rotor, locked, in.loads, x, composite); };
-  state_ = Rk4Step(state_, dt_s, f, Advance);
+  if (translation_ == Translation::kLocked) {
+    const auto f = [&](const RigidState& x) { return Evaluate<true>(airframe_, rotor, in.loads, x, composite); };
+    state_ = Rk4Step(state_, dt_s, f, Advance<true>);
+    state_.p_WB_W.array() += 0.0;  // what the four advances by h·0 gave: the same value, -0 as +0
+    state_.v_WB_W.array() += 0.0;
+  } else {
+    const auto f = [&](const RigidState& x) { return Evaluate<false>(airframe_, rotor, in.loads, x, composite); };
+    state_ = Rk4Step(state_, dt_s, f, Advance<false>);
+  }
   state_.q_WB.normalize();
   if (composite_) airframe_state_ = AirframeState(state_, body_.p_BC_B);
 }
