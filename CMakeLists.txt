@@ -59,10 +59,11 @@ configure_file(src/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/xquad/vers
 # Layers. Each is one library whose headers are reachable only through its own include root
 # (build/include/<layer>/<folder> -> src/<folder>), so a header of a layer not linked as a dependency is not
 # found: an #include against the grain fails to compile. The README's layout table lists the same edges.
-# A layer is an OBJECT library: its objects go into libxquad.so (core layers) or the executable (cli, bench,
-# render), never into two places at once.
+# HEADERS: single headers of a folder that another layer owns, reachable as <folder>/<file>, nothing else of it.
+# A layer is an OBJECT library: its objects go into libxquad.so (core layers), the executable (cli, bench,
+# render_api) or the render module (render), never into two places at once.
 function(xquad_layer name)
-  cmake_parse_arguments(L "" "" "FOLDERS;SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  cmake_parse_arguments(L "" "" "FOLDERS;HEADERS;SOURCES;PUBLIC;PRIVATE" ${ARGN})
   add_library(xquad_${name} OBJECT ${L_SOURCES})
   set(root ${CMAKE_CURRENT_BINARY_DIR}/include/${name})
   foreach(folder ${L_FOLDERS})
@@ -70,6 +71,15 @@ function(xquad_layer name)
     file(MAKE_DIRECTORY ${root})
     if(NOT EXISTS ${root}/${leaf})
       file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${folder} ${root}/${leaf} SYMBOLIC)
+    endif()
+  endforeach()
+  foreach(header ${L_HEADERS})
+    get_filename_component(folder ${header} DIRECTORY)
+    get_filename_component(leaf ${folder} NAME)
+    get_filename_component(file ${header} NAME)
+    file(MAKE_DIRECTORY ${root}/${leaf})
+    if(NOT EXISTS ${root}/${leaf}/${file})
+      file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${header} ${root}/${leaf}/${file} SYMBOLIC)
     endif()
   endforeach()
   target_include_directories(xquad_${name} PUBLIC $<BUILD_INTERFACE:${root}>)
@@ -80,6 +90,7 @@ endfunction()
 # config: the YAML tree with sources, located errors, invariant checks, struct decoding.
 xquad_layer(config FOLDERS src/config
             SOURCES src/config/yaml_tree.cpp src/config/yaml_bounds.cpp src/config/suggest.cpp src/config/data_dir.cpp
+                    src/config/shared_library.cpp
             PUBLIC yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
 target_include_directories(xquad_config PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
 # model: the airframe and its rotors, attitude, allocation and mixer, the loads of a step.
@@ -171,14 +182,16 @@ xquad_layer(cli FOLDERS src/cli
                     src/cli/sweep_command.cpp
             PUBLIC xquad_studies)
 
-# `xquad bench`: Google Benchmark measures the step loop on each plant and a bare Bullet step.
+# `xquad bench`: Google Benchmark measures the step loop on each plant and a bare Bullet step; the render case
+# draws through the render module.
 xquad_layer(bench FOLDERS bench SOURCES bench/bench.cpp bench/bench_cases.cpp PUBLIC xquad_studies
-            PRIVATE benchmark::benchmark xquad_render)
+            PRIVATE benchmark::benchmark xquad_render_api)
 target_compile_definitions(xquad_bench PRIVATE XQUAD_BUILD_TYPE="$<CONFIG>")
 
 # `xquad render`: off-screen OpenGL (OSMesa) frames of logged states, HUD text (FreeType, fontconfig), PNG
-# (libpng), H.264 through ffmpeg.
-# Only the executable links it; the core library knows nothing of it.
+# (libpng), H.264 through ffmpeg. The layer is built into a module, xquad_render.so, that the binary opens only when
+# it draws (render/render_module.h): OSMesa loads LLVM, and loading it cost every start of xquad about 0.06 s. The
+# core library and the executable link none of it.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
@@ -196,17 +209,30 @@ xquad_layer(render FOLDERS render
                     render/frame_sequence.cpp  # frame times and what each frame shows beside the airframe
                     render/render_run.cpp      # a run's frames to video.mp4 and frames/
             PUBLIC xquad_io PRIVATE PkgConfig::OSMESA PNG::PNG PkgConfig::FREETYPE PkgConfig::FONTCONFIG)
+# The module: the layer's objects and its one entry point, in LIBDIR/xquad/ of the build tree as of an installed one.
+add_library(xquad_render_module MODULE render/render_module_entry.cpp)
+target_compile_options(xquad_render_module PRIVATE ${XQUAD_WARNINGS})
+target_link_libraries(xquad_render_module PRIVATE xquad_render xquad_lib)
+set_target_properties(xquad_render_module PROPERTIES OUTPUT_NAME xquad_render PREFIX ""
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/xquad
+                      INSTALL_RPATH "$ORIGIN/..")
+# What the command line and the bench see of the renderer: its options, the module's table and the loader.
+xquad_layer(render_api HEADERS render/render_options.h render/render_module.h SOURCES render/render_module.cpp
+            PUBLIC xquad_io)
+target_compile_definitions(xquad_render_api PRIVATE XQUAD_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
 
 add_executable(xquad src/cli/main.cpp src/cli/render_command.cpp)
 target_compile_options(xquad PRIVATE ${XQUAD_WARNINGS})
-target_link_libraries(xquad PRIVATE xquad_cli xquad_bench xquad_render xquad_lib CLI11::CLI11)
+target_link_libraries(xquad PRIVATE xquad_cli xquad_bench xquad_render_api xquad_lib CLI11::CLI11)
+add_dependencies(xquad xquad_render_module)  # opened at run time, not linked: built with the binary
 # Installed, the binary finds libxquad.so in ../lib.
 set_target_properties(xquad PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
-# `cmake --install BUILD --prefix P`: P/bin/xquad, P/lib/libxquad.so, P/include/xquad/<layer>/*.h,
-# P/share/xquad/{models,scenarios}, and the CMake package for find_package(xquad).
+# `cmake --install BUILD --prefix P`: P/bin/xquad, P/lib/libxquad.so, P/lib/xquad/xquad_render.so,
+# P/include/xquad/<layer>/*.h, P/share/xquad/{models,scenarios}, and the CMake package for find_package(xquad).
 install(TARGETS xquad RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS xquad_lib EXPORT xquadTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS xquad_render_module LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/xquad)
 foreach(folder config model plant control disturbance scenario metrics sim io validate paper sweep analysis)
   install(DIRECTORY src/${folder} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/xquad FILES_MATCHING PATTERN "*.h"
           PATTERN "bullet_common.h" EXCLUDE)

@@ -21,7 +21,7 @@
 #include "io/csv.h"
 #include "io/summary.h"
 #include "plant/bullet_bare.h"
-#include "render/render_run.h"
+#include "render/render_module.h"
 #include "scenario/scenario.h"
 #include "sim/simulation.h"
 #include "xquad/version.h"
@@ -79,8 +79,8 @@ struct TempDir {
   fs::path path;
 };
 
-// The sine case's run folder, as `xquad run` writes it under `temp_dir`, read back as `xquad render` reads it.
-RunLog SineRunLog(const std::string& temp_dir) {
+// The sine case's run folder, as `xquad run` writes it under `temp_dir`.
+std::string SineRunDir(const std::string& temp_dir) {
   const fs::path dir = fs::path(temp_dir) / "render_run";
   fs::create_directories(dir);
   const Scenario s = LoadScenario((fs::path(DataDir()) / "scenarios" / "paper" / "sine.yaml").string(), {});
@@ -88,22 +88,18 @@ RunLog SineRunLog(const std::string& temp_dir) {
   const RunResult r = Simulate(s, &csv);
   csv.Close();
   WriteJsonFile((dir / "summary.json").string(), SummaryJson(s, r));
-  return LoadRun(dir.string());
+  return dir.string();
 }
 
 // One iteration = one video frame drawn as `xquad render` draws it by default (chase camera, HUD text and error
-// strip, 30 fps frame times in turn), read back from OSMesa; nothing is encoded or written.
+// strip, 30 fps frame times in turn), read back from OSMesa; nothing is encoded or written. The render module
+// draws it (render_module.h).
 BenchCase RenderCase(const std::string& temp_dir, const std::atomic<int>* stop) {
-  auto log = std::make_shared<RunLog>(SineRunLog(temp_dir));
-  auto renderer = std::make_shared<Renderer>(kRenderWidth, kRenderHeight, true);
-  auto frames = std::make_shared<FrameSequence>(*log, nullptr, 30.0);
-  auto k = std::make_shared<size_t>(0);
-  // `frames` reads `log`: the lambda keeps both alive.
-  return {"render", "frames", [log, renderer, frames, k, stop]() -> long long {
+  const std::function<void()> draw =
+      LoadRenderModule().frame_drawer(SineRunDir(temp_dir), 30.0, kRenderWidth, kRenderHeight);
+  return {"render", "frames", [draw, stop]() -> long long {
             if (Stopped(stop)) throw std::runtime_error("interrupted");
-            const Image frame = frames->Draw(renderer.get(), *k, FrameStyle{});
-            benchmark::DoNotOptimize(frame.rgb.data());
-            *k = (*k + 1) % frames->size();
+            draw();
             return 1;
           }};
 }
@@ -198,6 +194,7 @@ nlohmann::ordered_json MeasureBench(const BenchOptions& opt, const std::atomic<i
   if (opt.repetitions < 1) {
     throw InputError(fmt::format("error: --repetitions: {} is not a positive count", opt.repetitions));
   }
+  LoadRenderModule();  // the render case's: a missing module is exit 74 before anything is measured
   const TempDir temp;
   BenchSetup setup;
   std::vector<BenchCase> cases = MakeBenchCases(temp.path.string(), stop, &setup);

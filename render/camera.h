@@ -3,14 +3,9 @@
 
 #include <Eigen/Core>
 
-namespace xquad {
+#include "render/render_options.h"  // CameraView
 
-enum class CameraView {
-  kChase,  ///< behind-left-above the airframe, moving with it (the default: a free flight stays in frame)
-  kFixed,  ///< the same direction from the world origin, never moving (motion against a still background)
-  kTop,    ///< straight down at the airframe, world +x at the top of the image, +y to the left
-  kSide,   ///< from the world -y side, level, at the airframe: world +x to the right, z up
-};
+namespace xquad {
 
 /// The two matrices of one view.
 struct CameraMatrices {

@@ -40,6 +40,7 @@ set(XQUAD_TESTS
   summary_test
   bench_test
   render_test
+  render_module_test
   frame_sequence_test
   layout_test
   floquet_test
@@ -68,8 +69,12 @@ foreach(t ${XQUAD_TESTS})
 endforeach()
 target_link_libraries(step_loop_alloc_test PRIVATE bullet_float64)  # to hook Bullet's allocator
 target_link_libraries(paper_reproduction_test PRIVATE xquad_cli)     # compares with `xquad run`'s RunCommand
-target_link_libraries(bench_test PRIVATE xquad_bench xquad_render)   # MeasureBench, RunBench (render_fps draws)
+target_link_libraries(bench_test PRIVATE xquad_bench xquad_render_api)  # MeasureBench, RunBench (render_fps draws)
 target_link_libraries(render_test PRIVATE xquad_render)              # Renderer, PNG, frame timing
+target_link_libraries(render_module_test PRIVATE xquad_render_api)   # the module as the binary opens it
+# Both open the module; from build/tests/ it is in ../LIBDIR/xquad/, where an installed bin/xquad finds it.
+add_dependencies(bench_test xquad_render_module)
+add_dependencies(render_module_test xquad_render_module)
 target_link_libraries(frame_sequence_test PRIVATE xquad_render)      # what a frame shows beside the airframe
 target_link_libraries(utf8_test PRIVATE xquad_render)                # the HUD's UTF-8 decoder
 target_link_libraries(hud_text_test PRIVATE xquad_render)            # the HUD's text for a logged row
@@ -97,6 +102,9 @@ target_compile_definitions(plugin_test PRIVATE XQUAD_SOURCE_DIR="${PROJECT_SOURC
   XQUAD_WRONG_ABI_PLUGIN="$<TARGET_FILE:wrong_abi_plugin>" XQUAD_DUPLICATE_PLUGIN="$<TARGET_FILE:duplicate_plugin>")
 add_dependencies(plugin_test example_lqr_plugin no_entry_plugin wrong_abi_plugin duplicate_plugin)
 gtest_discover_tests(plugin_test DISCOVERY_TIMEOUT 60 ${XQUAD_TEST_PROPERTIES})
+# A render module of another version, refused by the binary (tests/render_cli.sh).
+add_library(wrong_abi_render_module MODULE plugins/wrong_abi_render_module.cpp)
+target_include_directories(wrong_abi_render_module PRIVATE ${CMAKE_BINARY_DIR}/include/render_api)
 # A bad plug-in on the command line: exit 2, nothing written.
 add_test(NAME cli.bad_plugin_exits_2_writes_nothing
   COMMAND sh -c "rm -rf \"$1\"; \"$0\" run --plugin \"$2\" --out \"$1\" -q; rc=$?; test $rc -eq 2 && test ! -e \"$1\""
@@ -124,6 +132,19 @@ add_test(NAME build.include_against_the_grain_fails
 set_tests_properties(build.include_against_the_grain_fails PROPERTIES PASS_REGULAR_EXPRESSION "plant/plant.h: No such file")
 add_test(NAME build.include_with_the_grain_builds
          COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target layering_with_the_grain)
+# The same for the renderer: render_api exposes two headers of render/, and the renderer's own stay out of reach.
+add_library(layering_render_api_includes_renderer EXCLUDE_FROM_ALL layering/render_api_includes_renderer.cpp)
+target_link_libraries(layering_render_api_includes_renderer PRIVATE xquad_render_api)
+add_test(NAME build.renderer_header_out_of_reach_of_render_api
+         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target layering_render_api_includes_renderer)
+set_tests_properties(build.renderer_header_out_of_reach_of_render_api PROPERTIES
+                     PASS_REGULAR_EXPRESSION "render/renderer.h: No such file")
+# The render stack (OSMesa and the LLVM it loads, FreeType, fontconfig, libpng) is the render module's alone: the
+# binary opens the module only to draw, so that no other command pays for loading it. The module must list them
+# (else the pattern matches nothing and proves nothing), the binary and all it loads none.
+add_test(NAME build.xquad_links_no_render_library
+  COMMAND sh -c "stack='libOSMesa|libLLVM|libfreetype|libfontconfig|libpng'; test $(ldd \"$1\" | grep -Ec \"$stack\") -ge 5 || { echo \"the module lacks some of the render stack: $(ldd \"$1\")\"; exit 1; }; if ldd \"$0\" | grep -E \"$stack\"; then echo 'xquad loads the render stack at start'; exit 1; fi"
+          $<TARGET_FILE:xquad> $<TARGET_FILE:xquad_render_module>)
 
 # CLI smoke tests: the binary itself.
 add_test(NAME cli.help COMMAND xquad --help)
@@ -188,6 +209,12 @@ foreach(check ghost_bad_input_exits_2 bad_camera_exits_2 missing_font_exits_74 p
   add_test(NAME cli.render_${check}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_cli.sh ${check} $<TARGET_FILE:xquad> ${CMAKE_CURRENT_BINARY_DIR}/render_${check})
 endforeach()
+# A copy of the binary without the render module beside it, then with a library in its place that is not one
+# (the no-entry plug-in), then with one of another version: exit 74 naming where it looked or the file.
+add_test(NAME cli.render_module_missing_or_foreign_exits_74
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_cli.sh module_missing_or_foreign_exits_74 $<TARGET_FILE:xquad>
+          ${CMAKE_CURRENT_BINARY_DIR}/render_module_missing $<TARGET_FILE:no_entry_plugin>
+          $<TARGET_FILE:wrong_abi_render_module> ${CMAKE_INSTALL_LIBDIR})
 
 # The tests added by add_test above get the sanitizer environment too (the discovered ones got it from PROPERTIES).
 if(XQUAD_SANITIZE)

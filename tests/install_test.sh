@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The path a newcomer takes: install xquad into a prefix, build the example plug-in against the installed package
-# only, and run its scenario with the installed binary from a folder that is neither the checkout nor the prefix.
+# only, and run its scenario with the installed binary from a folder that is neither the checkout nor the prefix;
+# render a short run with it.
 #   install_test.sh BUILD_DIR SOURCE_DIR WORK_DIR
 set -euo pipefail
 build=$1 src=$2 work=$3
@@ -21,4 +22,14 @@ for run in default sine lqr; do
   grep -q '"status": "ok"' "$run/summary.json" || { echo "install_test: $run did not end ok"; exit 1; }
 done
 grep -q '"type": "example_lqr"' lqr/summary.json || { echo "install_test: lqr did not run example_lqr"; exit 1; }
+# The installed binary draws through the installed render module (LIBDIR/xquad/xquad_render.so), and loads none of
+# the render stack until it does.
+[ -n "$(find "$work/prefix" -path '*/xquad/xquad_render.so')" ] || { echo "install_test: no xquad/xquad_render.so"; exit 1; }
+if ldd "$xq" | grep -E 'libOSMesa|libLLVM|libfreetype|libfontconfig|libpng'; then
+  echo "install_test: the installed xquad links the render stack"; exit 1
+fi
+"$xq" render --help >/dev/null
+"$xq" run --set duration_s=0.5 --out tiny -q
+"$xq" render tiny --fps 10 --width 64 --height 48 2>/dev/null
+[ -s tiny/video.mp4 ] && [ -s tiny/frames/frame_00000.png ] || { echo "install_test: the installed xquad did not render"; exit 1; }
 echo "install_test: ok ($(grep -m1 max_abs_error_rad lqr/summary.json | tr -d ' ,'))"

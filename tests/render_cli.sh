@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# `xquad render`'s own command-line behaviour, and `xquad run --render`'s: render_cli.sh CHECK XQUAD WORKDIR
+# `xquad render`'s own command-line behaviour, and `xquad run --render`'s: render_cli.sh CHECK XQUAD WORKDIR [ARGS]
 set -u
 check=$1 xquad=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
@@ -67,6 +67,30 @@ case "$check" in
     [ $rc -eq 130 ] || fail "exit $rc, want 130: $(cat "$work/err")"
     grep -q "^render: stopped after [0-9]* of 3601 frames; $work/b is as it was" "$work/err" || fail "message: $(cat "$work/err")"
     [ ! -e "$work/b/video.mp4" ] && [ ! -e "$work/b/frames" ] || fail "a partial render was left behind"
+    ;;
+  module_missing_or_foreign_exits_74)
+    # The binary opens the render module only to draw. A copy of it with no module beside it: other commands and
+    # --help still work; `render`, `run --render` and `bench` exit 74 naming where it looked. Then a library without
+    # the entry point ($4) and a module of another version ($5) in its place ($6: the library folder's name): 74, naming the file.
+    run --set duration_s=0.2 --out "$work/a"
+    libdir=$6
+    mkdir -p "$work/bin" && cp "$xquad" "$work/bin/xquad" && xquad="$work/bin/xquad"
+    export XQUAD_DATA_DIR="$(dirname "$0")/.."  # the copy has no data beside it
+    looked="$work/$libdir/xquad/xquad_render.so or $work/bin/$libdir/xquad/xquad_render.so"
+    "$xquad" render --help >/dev/null || fail "render --help needed the module"
+    "$xquad" run --set duration_s=0.1 --out "$work/b" -q || fail "a run needed the module"
+    expect_exit 74 "^error: render module: no xquad_render.so at $looked (" "$work/a" --fps 5
+    "$xquad" run --render --set duration_s=0.1 --out "$work/r" -q 2>"$work/err"; rc=$?
+    [ $rc -eq 74 ] && [ ! -e "$work/r" ] || fail "run --render: exit $rc, want 74 and no folder: $(cat "$work/err")"
+    grep -q "^error: render module: no xquad_render.so at $looked" "$work/err" || fail "message: $(cat "$work/err")"
+    "$xquad" bench --min-time-s 0.01 --repetitions 1 >/dev/null 2>"$work/err"; rc=$?
+    [ $rc -eq 74 ] || fail "bench: exit $rc, want 74: $(cat "$work/err")"
+    mkdir -p "$work/$libdir/xquad" && cp "$4" "$work/$libdir/xquad/xquad_render.so"
+    expect_exit 74 "^error: render module: $work/$libdir/xquad/xquad_render.so: not xquad's render module (no xquad_render_module entry point)" \
+      "$work/a" --fps 5
+    cp "$5" "$work/$libdir/xquad/xquad_render.so"
+    expect_exit 74 "^error: render module: $work/$libdir/xquad/xquad_render.so: version [0-9]*, this xquad's is [0-9]*: it comes from another build" \
+      "$work/a" --fps 5
     ;;
   *) fail "unknown check" ;;
 esac

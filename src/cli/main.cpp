@@ -215,10 +215,11 @@ int main(int argc, char** argv) {
     CheckDataDirEnvironment();
     for (const std::string& p : plugins) LoadPlugin(p, "--plugin");
     if (run_cmd->parsed()) {
-      // --render: its options, font and ffmpeg are checked after the scenario (bad input is the user's to fix
-      // first: exit 2 before 74) and before the run, so that a missing one costs no run and writes nothing.
+      // --render: the render module, its options, font and ffmpeg are checked after the scenario (bad input is the
+      // user's to fix first: exit 2 before 74) and before the run, so that a missing one costs no run and writes
+      // nothing.
       std::function<void()> check_render;
-      if (render_after_run) check_render = [&render] { CheckRenderSetup(render); };
+      if (render_after_run) check_render = [&render] { CheckRenderCommand(render); };
       std::string run_dir;
       const int rc = RunCommand(run, &g_stop_signal, &run_dir, check_render);
       // --render: the frames and video of what was logged, also of a diverged run (up to where it diverged).

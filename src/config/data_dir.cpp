@@ -23,16 +23,21 @@ std::vector<fs::path> Candidates() {
   std::vector<fs::path> c;
   // A folder the user names is the only one looked in: a wrong one is an error, not a fallback.
   if (const char* env = DataDirEnvironment()) return {fs::path(env)};
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    c.push_back(exe.parent_path().parent_path() / "share" / "xquad");
-    c.push_back(exe.parent_path() / "share" / "xquad");
+  const std::string bin = ExecutableFolder();
+  if (!bin.empty()) {
+    c.push_back(fs::path(bin).parent_path() / "share" / "xquad");
+    c.push_back(fs::path(bin) / "share" / "xquad");
   }
   return c;
 }
 
 }  // namespace
+
+std::string ExecutableFolder() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string() : exe.parent_path().string();
+}
 
 const std::string& DataDir() {
   static const std::string dir = [] {

@@ -12,6 +12,9 @@ const std::string& DataDir();
 /// Throws InputError when $XQUAD_DATA_DIR is set but holds no models/ (it is never silently passed over).
 void CheckDataDirEnvironment();
 
+/// The folder of the running executable (/proc/self/exe, links resolved); "" when it cannot be read.
+std::string ExecutableFolder();
+
 /// Where DataDir looks, in order, for messages.
 std::string DataDirSearchText();
 

@@ -1,6 +1,5 @@
 #include "scenario/plugin.h"
 
-#include <dlfcn.h>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -8,6 +7,7 @@
 #include <system_error>
 
 #include "config/input_error.h"
+#include "config/shared_library.h"
 
 namespace xquad {
 namespace {
@@ -31,32 +31,31 @@ std::string LoadPlugin(const std::string& path, const std::string& source) {
   if (std::find(Loaded().begin(), Loaded().end(), absolute) != Loaded().end()) return absolute;
 
   // Loaded for good (never closed): the registries hold pointers into it.
-  void* lib = ::dlopen(absolute.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (lib == nullptr) {
-    throw InputError(fmt::format("error: {}: {}: cannot load the plug-in: {}", source, path, ::dlerror()));
-  }
+  std::string why;
+  void* lib = OpenSharedLibrary(absolute, &why);
+  if (lib == nullptr) throw InputError(fmt::format("error: {}: {}: cannot load the plug-in: {}", source, path, why));
   using AbiFn = int (*)();
   using RegisterFn = void (*)(PluginRegistrar&);
-  const auto abi = reinterpret_cast<AbiFn>(::dlsym(lib, "xquad_plugin_abi_version"));
-  const auto reg = reinterpret_cast<RegisterFn>(::dlsym(lib, "xquad_plugin_register"));
+  const auto abi = reinterpret_cast<AbiFn>(FindSymbol(lib, "xquad_plugin_abi_version"));
+  const auto reg = reinterpret_cast<RegisterFn>(FindSymbol(lib, "xquad_plugin_register"));
   if (abi == nullptr || reg == nullptr) {
-    ::dlclose(lib);
+    CloseSharedLibrary(lib);
     throw InputError(
         fmt::format("error: {}: {}: not an xquad plug-in (no xquad_plugin_register entry point; define "
                     "it with XQUAD_PLUGIN from scenario/plugin.h)",
                     source, path));
   }
   using LayoutFn = unsigned long long (*)();
-  const auto layout = reinterpret_cast<LayoutFn>(::dlsym(lib, "xquad_plugin_layout"));
+  const auto layout = reinterpret_cast<LayoutFn>(FindSymbol(lib, "xquad_plugin_layout"));
   if (const int v = abi(); v != kPluginAbiVersion) {
-    ::dlclose(lib);
+    CloseSharedLibrary(lib);
     throw InputError(
         fmt::format("error: {}: {}: built for plug-in ABI {}, this xquad has ABI {}: rebuild it against "
                     "this xquad's package",
                     source, path, v, kPluginAbiVersion));
   }
   if (layout == nullptr || layout() != kPluginLayout) {
-    ::dlclose(lib);
+    CloseSharedLibrary(lib);
     throw InputError(
         fmt::format("error: {}: {}: built against other sizes of xquad's interfaces (same ABI number): "
                     "rebuild it against this xquad's package",
