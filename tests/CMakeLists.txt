@@ -38,6 +38,7 @@ set(XQUAD_TESTS
   rotor_wrench_test
   parallel_for_test
   summary_test
+  gnuplot_test
   bench_test
   render_test
   render_module_test

@@ -1,21 +1,17 @@
 #include "io/gnuplot.h"
 
 #include <fmt/format.h>
+#include <spawn.h>
+#include <sys/wait.h>
 
+#include <cerrno>
 #include <cstdio>
-#include <cstdlib>
+#include <filesystem>
+#include <system_error>
+
+extern char** environ;
 
 namespace xquad {
-namespace {
-
-// POSIX shell single quoting.
-std::string ShellQuote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-}  // namespace
 
 std::string GnuplotQuote(const std::string& text) {
   std::string out = "'";
@@ -33,14 +29,33 @@ std::string GnuplotPalette() {
 }
 
 bool RunGnuplot(const std::string& dir, const std::string& script_file) {
-  static const bool available = std::system("command -v gnuplot >/dev/null 2>&1") == 0;
-  if (!available) {
+  // gnuplot found on the PATH and started in `dir` (the script names its data and PNG from there), no shell between;
+  // its output goes where ours does.
+  std::string program = "gnuplot", script = script_file;
+  char* argv[] = {program.data(), script.data(), nullptr};
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
+  pid_t pid = -1;
+  const int rc = ::posix_spawnp(&pid, program.c_str(), &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  std::error_code ec;
+  // ENOENT is also what a missing `dir` gives: that one is gnuplot failing, as `cd DIR && gnuplot` did.
+  if (rc == ENOENT && std::filesystem::is_directory(dir, ec)) {
     std::fprintf(stderr, "warning: gnuplot not found (Debian: apt-get install gnuplot-nox): %s not drawn\n",
                  script_file.c_str());
     return false;
   }
-  const std::string cmd = fmt::format("cd {} && gnuplot {}", ShellQuote(dir), ShellQuote(script_file));
-  if (std::system(cmd.c_str()) != 0) {
+  int status = 0;
+  bool ok = rc == 0;
+  if (ok) {
+    pid_t r;
+    do {
+      r = ::waitpid(pid, &status, 0);
+    } while (r < 0 && errno == EINTR);
+    ok = r == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  }
+  if (!ok) {
     std::fprintf(stderr, "warning: gnuplot failed on %s\n", script_file.c_str());
     return false;
   }
