@@ -156,9 +156,7 @@ void DrawAirframe(const RenderScene& scene, const RenderPose& pose, bool ghost) 
 
 // A slung load: its rod from the joint on the airframe to the sphere's centre, and the sphere.
 void DrawSlung(const RenderScene& scene, const RenderPose& pose, bool ghost) {
-  const Eigen::Matrix3d R_WB = QuaternionFromEuler(pose.attitude).toRotationMatrix();
-  const Eigen::Vector3d p_BA_B(scene.slung_attach_m[0], scene.slung_attach_m[1], scene.slung_attach_m[2]);
-  const Eigen::Vector3d joint_W = pose.p_W + R_WB * p_BA_B, sphere_W = pose.p_W + pose.p_BS_W;
+  const Eigen::Vector3d joint_W = SlungJoint_W(scene, pose), sphere_W = pose.p_W + pose.p_BS_W;
   const auto paint = [&](const Rgb& c) { Color(ghost ? kPurple : c, ghost ? kGhostAlpha : 1.0f); };
   glEnable(GL_LIGHTING);
   paint(kRod);
@@ -189,6 +187,12 @@ void DrawWind(const RenderScene& scene, const RenderPose& pose) {
 }
 
 }  // namespace
+
+Eigen::Vector3d SlungJoint_W(const RenderScene& scene, const RenderPose& pose) {
+  const Eigen::Matrix3d R_WB = QuaternionFromEuler(pose.attitude).toRotationMatrix();
+  const Eigen::Vector3d p_BA_B(scene.slung_attach_m[0], scene.slung_attach_m[1], scene.slung_attach_m[2]);
+  return pose.p_W + R_WB * p_BA_B;
+}
 
 CameraAim AimOf(const RenderScene& scene, const RenderPose& pose, const FrameExtras& extras) {
   // At its usual distance the view is about 1 m across: `zoom` keeps a ghost inside ~60% of it.

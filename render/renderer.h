@@ -52,6 +52,9 @@ struct CameraAim {
 /// the run or its ghost), lower and farther back, so that airframe and sphere stay in view as it swings.
 CameraAim AimOf(const RenderScene& scene, const RenderPose& pose, const FrameExtras& extras);
 
+/// The slung load's joint on the airframe, world frame [m]: p_W + R_WB · slung_attach_m, at the pose's attitude.
+Eigen::Vector3d SlungJoint_W(const RenderScene& scene, const RenderPose& pose);
+
 /// An OSMesa context with its colour and depth buffers, and the HUD's font. One per thread at a time.
 class Renderer {
  public:

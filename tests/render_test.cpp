@@ -211,6 +211,21 @@ Centroid CentroidNear(const Image& img, double x, double y, int half, Pred pred)
   return c;
 }
 
+// The rod starts at the joint, which turns with the airframe: p + R_WB a. Rolled by +90° (about x), a body point
+// below the centre, a = (0, 0, -0.05), is at +y; yawed by +90°, a forward one, (0.1, 0, 0), is at +y too. Exact but
+// for cos(π/2) ≈ 6e-17 times 0.1 m: 1e-12 m leaves four orders of margin.
+TEST(RenderTest, SlungJointTurnsWithTheAirframe) {
+  RenderScene scene;
+  RenderPose pose;
+  pose.p_W = {1.0, 2.0, 3.0};
+  scene.slung_attach_m = {0.0, 0.0, -0.05};
+  pose.attitude = {M_PI / 2, 0.0, 0.0};
+  EXPECT_LT((SlungJoint_W(scene, pose) - Eigen::Vector3d(1.0, 2.05, 3.0)).norm(), 1e-12);
+  scene.slung_attach_m = {0.1, 0.0, 0.0};
+  pose.attitude = {0.0, 0.0, M_PI / 2};
+  EXPECT_LT((SlungJoint_W(scene, pose) - Eigen::Vector3d(1.0, 2.1, 3.0)).norm(), 1e-12);
+}
+
 TEST(RenderTest, SlungSphereIsDrawnWhereTheLogPutsIt) {
   // The fixed camera does not follow: where a world point lands does not depend on the pose or the scene.
   const CameraMatrices cam = CameraFor(CameraView::kFixed, Eigen::Vector3d::Zero(), static_cast<double>(kW) / kH);
