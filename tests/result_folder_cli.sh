@@ -39,7 +39,7 @@ case "$check" in
   kill_points_leave_old_or_new)
     "$xquad" "${NEW[@]}" --out "$work/ref" || fail "reference run"
     new=$(snap "$work/ref")
-    for point in commit exchange exchanged; do
+    for point in commit exchange exchanged removing; do
       rm -rf "$work/p" && mkdir -p "$work/p"
       "$xquad" "${OLD[@]}" --out "$work/p/out" || fail "old run"
       mkdir -p "$work/p/out/frames" && : > "$work/p/out/video.mp4" && : > "$work/p/out/frames/frame_00000.png"
@@ -47,7 +47,7 @@ case "$check" in
       XQUAD_TEST_KILL_AT=$point "$xquad" "${NEW[@]}" --out "$work/p/out"; rc=$?
       [ $rc -eq 137 ] || fail "$point: exit $rc, want 137 (SIGKILL)"
       got=$(old_or_new "$work/p/out" "$old" "$new" "$point")
-      want=old; [ $point = exchanged ] && want=new
+      want=old; case $point in exchanged|removing) want=new ;; esac
       [ "$got" = $want ] || fail "$point: the folder holds the $got run, want the $want one"
       "$xquad" "${NEW[@]}" --out "$work/p/out" || fail "$point: the run after the kill"
       [ "$(snap "$work/p/out")" = "$new" ] || fail "$point: the next run did not give the new run alone"
@@ -61,7 +61,7 @@ case "$check" in
     export XQUAD_TEST_NO_EXCHANGE=1
     "$xquad" "${NEW[@]}" --out "$work/ref" || fail "reference run"
     new=$(snap "$work/ref")
-    for point in commit exchange aside exchanged; do
+    for point in commit exchange aside exchanged removing; do
       rm -rf "$work/p" && mkdir -p "$work/p"
       "$xquad" "${OLD[@]}" --out "$work/p/out" || fail "old run"
       old=$(snap "$work/p/out")
@@ -75,7 +75,7 @@ case "$check" in
         [ "$got" = old ] || fail "aside: the $got run came back"
       else
         got=$(old_or_new "$work/p/out" "$old" "$new" "$point")
-        want=old; [ $point = exchanged ] && want=new
+        want=old; case $point in exchanged|removing) want=new ;; esac
         [ "$got" = $want ] || fail "$point: the folder holds the $got run, want the $want one"
       fi
       "$xquad" "${NEW[@]}" --out "$work/p/out" || fail "$point: the run after the kill"

@@ -46,6 +46,22 @@ bool IsXquads(const fs::path& dir) {
   return fs::is_regular_file(fs::symlink_status(dir / kResultMarker, ec));
 }
 
+// Removes a folder of xquad's with its marker last, so that a kill part-way leaves a folder that still says it is
+// xquad's, which the next command's cleanup finishes (marker first, the rest would look like a user's folder and
+// stay). `kill_point` names a test kill point after the first entry has gone.
+void RemoveMarkedFolder(const fs::path& dir, const char* kill_point = nullptr) {
+  std::error_code ec;
+  std::vector<fs::path> entries;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    if (it->path().filename() != kResultMarker) entries.push_back(it->path());
+  }
+  for (size_t i = 0; i < entries.size(); ++i) {
+    fs::remove_all(entries[i], ec);
+    if (i == 0 && kill_point != nullptr) TestKillPoint(kill_point);
+  }
+  fs::remove_all(dir, ec);
+}
+
 // Staging folders beside ours that nobody holds: left by a killed process. A sweep's is kept while it holds
 // a journal (it can be resumed). One without the marker is not xquad's and is left alone, unless empty (a
 // kill between making it and marking it).
@@ -60,7 +76,7 @@ void RemoveStaleStaging(const fs::path& parent, const std::string& own) {
     if (!IsXquads(it->path())) {
       if (fs::is_empty(it->path(), ignored)) fs::remove(it->path(), ignored);
     } else if (!fs::exists(it->path() / kSweepJournal, ignored)) {
-      fs::remove_all(it->path(), ignored);
+      RemoveMarkedFolder(it->path());
     }
     ::close(fd);
   }
@@ -123,7 +139,7 @@ void RecoverPrevious(const fs::path& target, const std::string& named_by, const 
     std::fprintf(stderr, "%s: moved the earlier results back from %s (a command was killed while replacing them)\n",
                  dir.c_str(), previous.string().c_str());
   } else if (IsXquads(previous) || ForeignEntries(previous).empty()) {
-    fs::remove_all(previous, ec);
+    RemoveMarkedFolder(previous);
   } else {
     throw EnvironmentError(fmt::format("{}: {}: {} is in the way: it is not xquad's (no {} in it); move it away",
                                        named_by, dir, previous.string(), kResultMarker));
@@ -274,7 +290,7 @@ void OutputDir::Commit() {
   // is killed leaves a sweep that can resume. (Killed just here, the journal stays in the result folder,
   // where it counts as xquad's.)
   fs::remove(target / kSweepJournal, ec);
-  if (!old.empty()) fs::remove_all(old, ec);  // failing to clean up is not a failed run: the next command retries
+  if (!old.empty()) RemoveMarkedFolder(old, "removing");  // failing to is not a failed run: the next command retries
 }
 
 }  // namespace xquad
