@@ -58,6 +58,11 @@ void BenchOne(benchmark::State& state, const BenchCase* c) {
   long long items = 0;
   for (auto _ : state) {
     try {
+      if (c->before) {
+        state.PauseTiming();
+        c->before();
+        state.ResumeTiming();
+      }
       items += c->once();
     } catch (const std::runtime_error& e) {
       state.SkipWithError(e.what());
@@ -322,7 +327,10 @@ long long RunBenchCase(const std::string& name, long long iterations) {
   for (const BenchCase& c : cases) {
     if (c.name != name) continue;
     long long items = 0;
-    for (long long i = 0; i < iterations; ++i) items += c.once();
+    for (long long i = 0; i < iterations; ++i) {
+      if (c.before) c.before();
+      items += c.once();
+    }
     return items;
   }
   std::string names;

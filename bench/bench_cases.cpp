@@ -139,7 +139,13 @@ std::vector<BenchCase> MakeBenchCases(const std::string& temp_dir, const std::at
       {"bullet", "steps", run(bullet, "")},
       {"rigid", "steps", run(rigid, "")},
       {"paper", "steps", run(paper, "")},
-      {"bullet_logged", "steps", run(logged, csv_path)},
+      // Each iteration writes a new file, as a run writes into a fresh staging folder: rewriting the same file
+      // would add ext4's flush of a truncated file at its close (about 0.5 ms per run), which no run pays.
+      {"bullet_logged", "steps", run(logged, csv_path),
+       [csv_path] {
+         std::error_code ignored;
+         fs::remove(csv_path, ignored);
+       }},
       {"bare_bullet", "steps",
        [stop, bullet, in, n] {
          ThrowIfStopped(stop);

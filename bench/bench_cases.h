@@ -15,6 +15,7 @@ struct BenchCase {
   std::string name;  ///< benchmark name, also the `benchmarks` entry of the report
   std::string unit;  ///< what an item is: "steps", "numbers" or "cases"
   std::function<long long()> once;
+  std::function<void()> before = {};  ///< untimed set-up before each iteration; empty: none
 };
 
 /// Everything the cases share, loaded once: the paper's sine case on each plant, logged and not.
