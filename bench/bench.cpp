@@ -328,7 +328,7 @@ long long RunBenchCase(const std::string& name, long long iterations) {
     if (c.name != name) continue;
     long long items = 0;
     for (long long i = 0; i < iterations; ++i) {
-      if (c.before) c.before();
+      if (c.before) c.before();  // counted here (a callgrind run counts everything), a few hundred instructions
       items += c.once();
     }
     return items;

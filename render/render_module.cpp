@@ -62,8 +62,10 @@ std::vector<std::string> RenderModuleCandidates() {
   const std::string bin = ExecutableFolder();
   if (bin.empty()) return {};
   const fs::path file = fs::path(XQUAD_LIBDIR) / "xquad" / "xquad_render.so";
-  return {(fs::path(bin).parent_path() / file).lexically_normal().string(),
-          (fs::path(bin) / file).lexically_normal().string()};
+  // The build tree's first: an installed bin/ never holds lib/xquad, while a build folder may sit beside an
+  // installed tree's lib/ (a build in ~/build with the prefix ~), whose module would be another build's.
+  return {(fs::path(bin) / file).lexically_normal().string(),
+          (fs::path(bin).parent_path() / file).lexically_normal().string()};
 }
 
 const RenderModule& LoadRenderModule() {

@@ -33,9 +33,9 @@ struct RenderModule {
 inline constexpr unsigned long long kRenderModuleLayout =
     sizeof(RenderModule) * 1000003ULL ^ sizeof(RenderOptions) * 10007ULL ^ sizeof(std::function<void()>) * 101ULL;
 
-/// Where the module is looked for, in order: ../LIBDIR/xquad/xquad_render.so from the binary's folder (an
-/// installed tree: P/bin/xquad, P/lib/xquad/xquad_render.so), else LIBDIR/xquad/xquad_render.so in it (the build
-/// tree). Empty when the binary's folder is unknown.
+/// Where the module is looked for, in order: LIBDIR/xquad/xquad_render.so in the binary's folder (the build tree),
+/// else ../LIBDIR/xquad/xquad_render.so from it (an installed tree: P/bin/xquad, P/lib/xquad/xquad_render.so).
+/// Empty when the binary's folder is unknown.
 std::vector<std::string> RenderModuleCandidates();
 
 /// The module, opened on first use from the first of RenderModuleCandidates that exists, and kept open. Throws

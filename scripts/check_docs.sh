@@ -1,6 +1,6 @@
 #!/bin/sh
 # The repository stands alone: every relative link in README.md and docs/*.md names a file that exists, and no
-# file refers to documents the repository does not hold (a brief, its numbered sections, an issue tracker).
+# file refers to documents the repository does not hold (a brief, its numbered sections, a bug tracker).
 # Usage: scripts/check_docs.sh [ROOT]   (default: the repository holding this script); exit 1 on any finding.
 set -eu
 root=${1:-$(cd "$(dirname "$0")/.." && pwd)}

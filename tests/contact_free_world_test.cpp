@@ -31,6 +31,7 @@ struct Setup {
   btEmptyShape shape;
   std::deque<btRigidBody> bodies;
   std::deque<btPoint2PointConstraint> joints;
+  std::deque<btJointFeedback> feedback;  // the joints' forces, which the plant logs
 
   Setup(int spheres, double rod_m) {
     world.setGravity(btVector3(0.0, 0.0, -9.81));
@@ -50,8 +51,10 @@ struct Setup {
       sphere.setActivationState(DISABLE_DEACTIVATION);
       sphere.setCenterOfMassTransform(btTransform(btQuaternion::getIdentity(), btVector3(0.0, 0.0, -rod_m)));
       world.addRigidBody(&sphere);
-      world.addConstraint(&joints.emplace_back(airframe, sphere, btVector3(0.0, 0.0, 0.0), btVector3(0.0, 0.0, rod_m)),
-                          true);
+      btPoint2PointConstraint& joint =
+          joints.emplace_back(airframe, sphere, btVector3(0.0, 0.0, 0.0), btVector3(0.0, 0.0, rod_m));
+      joint.setJointFeedback(&feedback.emplace_back());
+      world.addConstraint(&joint, true);
     }
     if (spheres > 0) world.setConstraintSolver(&direct);
   }
@@ -60,9 +63,15 @@ struct Setup {
     for (btRigidBody& b : bodies) world.removeRigidBody(&b);
   }
 
-  // One step with the plant's kind of loads: an off-centre force in body axes, and a torque.
+  // One step with the plant's kind of loads: an off-centre force in body axes, and a torque; half-way, the
+  // airframe's mass and inertia change (a payload dropped), as SetMassProperties does.
   void Step(int k) {
     btRigidBody& airframe = bodies.front();
+    if (k == kSteps / 2) {
+      airframe.setMassProps(0.9, btVector3(0.010, 0.011, 0.040));
+      airframe.updateInertiaTensor();
+    }
+    for (btJointFeedback& fb : feedback) fb = btJointFeedback();  // the solver adds to it
     const btMatrix3x3& R_WB = airframe.getWorldTransform().getBasis();
     const double f = 10.4 + 0.5 * std::sin(0.01 * k);
     airframe.applyForce(R_WB * btVector3(0.0, 0.0, f), R_WB * btVector3(0.19, 0.19, 0.0));
@@ -83,6 +92,8 @@ struct Setup {
         x.push_back(b.getAngularVelocity()[i]);
       }
     }
+    for (const btJointFeedback& fb : feedback)
+      for (int i = 0; i < 3; ++i) x.push_back(fb.m_appliedForceBodyA[i]);
     return x;
   }
 };

@@ -76,7 +76,7 @@ case "$check" in
     libdir=$6
     mkdir -p "$work/bin" && cp "$xquad" "$work/bin/xquad" && xquad="$work/bin/xquad"
     export XQUAD_DATA_DIR="$(dirname "$0")/.."  # the copy has no data beside it
-    looked="$work/$libdir/xquad/xquad_render.so or $work/bin/$libdir/xquad/xquad_render.so"
+    looked="$work/bin/$libdir/xquad/xquad_render.so or $work/$libdir/xquad/xquad_render.so"
     "$xquad" render --help >/dev/null || fail "render --help needed the module"
     "$xquad" run --set duration_s=0.1 --out "$work/b" -q || fail "a run needed the module"
     expect_exit 74 "^error: render module: no xquad_render.so at $looked (" "$work/a" --fps 5

@@ -16,12 +16,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-TEST(RenderModule, IsLookedForInTheInstalledThenTheBuildLayout) {
+TEST(RenderModule, IsLookedForInTheBuildThenTheInstalledLayout) {
   const std::vector<std::string> c = RenderModuleCandidates();
   ASSERT_EQ(c.size(), 2u);
   const fs::path bin = fs::read_symlink("/proc/self/exe").parent_path();
-  EXPECT_EQ(fs::path(c[0]).parent_path().parent_path().parent_path(), bin.parent_path());
-  EXPECT_EQ(fs::path(c[1]).parent_path().parent_path().parent_path(), bin);
+  EXPECT_EQ(fs::path(c[0]).parent_path().parent_path().parent_path(), bin);
+  EXPECT_EQ(fs::path(c[1]).parent_path().parent_path().parent_path(), bin.parent_path());
   for (const std::string& path : c) EXPECT_EQ(fs::path(path).filename(), "xquad_render.so");
 }
 

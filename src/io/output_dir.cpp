@@ -55,8 +55,10 @@ void RemoveMarkedFolder(const fs::path& dir, const char* kill_point = nullptr) {
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
     if (it->path().filename() != kResultMarker) entries.push_back(it->path());
   }
+  if (ec) return;
   for (size_t i = 0; i < entries.size(); ++i) {
     fs::remove_all(entries[i], ec);
+    if (ec) return;  // the marker stays with what is left: the next command tries again
     if (i == 0 && kill_point != nullptr) TestKillPoint(kill_point);
   }
   fs::remove_all(dir, ec);

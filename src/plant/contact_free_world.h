@@ -11,7 +11,10 @@ namespace xquad {
 /// quarter of its work there (broadphase bounding boxes, pair dispatch, and a third integration of each body
 /// to predict contacts), and for such a world they produce nothing: no pair has a contact, no body sweeps. So
 /// the step computes what the stock world computes, bit for bit (a test checks it, with and without a joint).
-/// The joints, islands, solver and integration are Bullet's own, untouched.
+/// The joints, islands, solver and integration are Bullet's own, untouched. Two differences remain, neither seen
+/// by the plant: the broadphase's pairs stay those made when the bodies were added (Bullet also unites islands
+/// over them), which gives the same islands while every body is joined to one moving airframe, as in the plant;
+/// and a body whose position is no longer finite is not switched off (the run has diverged by then).
 class ContactFreeWorld final : public btDiscreteDynamicsWorld {
  public:
   using btDiscreteDynamicsWorld::btDiscreteDynamicsWorld;
