@@ -88,7 +88,7 @@ void CsvWriter::WriteBytes(size_t n) {
   if (n > 0 && std::fwrite(text_.data(), 1, n, file_) != n) {
     throw EnvironmentError(fmt::format("write error: {}", std::strerror(errno)));
   }
-  std::memmove(text_.data(), text_.data() + n, text_used_ - n);
+  if (text_used_ > n) std::memmove(text_.data(), text_.data() + n, text_used_ - n);  // (no text: data() may be null)
   text_used_ -= n;
 }
 
