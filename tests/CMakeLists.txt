@@ -23,6 +23,7 @@ set(XQUAD_TESTS
   scenario_test
   scenario_variants_test
   simulation_test
+  check_test
   csv_test
   output_dir_test
   journal_test

@@ -83,5 +83,37 @@ TEST(RotorWrench, BodyDisturbanceIgnoresAttitude) {
   ExpectNear(TotalLoads(rotors, in, Rx(M_PI / 2)).f_W, {0.0, 0.2, 0.0}, kTol);
 }
 
+// The sum written out for thrust along z is the full sum of p × F_B over the rotors, bit for bit: hubs off the
+// rotor plane (p_z ≠ 0), on an axis (p_x or p_y = 0, where a product is ±0), stopped rotors and both spins.
+TEST(RotorWrench, SumMatchesTheFullCrossProductBitForBit) {
+  RotorSet rotors;
+  const double p[][3] = {{0.19, 0.19, 0.02}, {-0.2, 0.0, -0.03}, {0.0, -0.25, 0.0}, {-0.0, 0.21, 0.01},
+                         {-0.17, -0.23, 0.0}, {0.3, -0.0, -0.05}};
+  rotors.count = 6;
+  for (int i = 0; i < rotors.count; ++i) {
+    Rotor& r = rotors.rotor[static_cast<size_t>(i)];
+    r.p_BR_B = Eigen::Vector3d(p[i][0], p[i][1], p[i][2]);
+    r.spin = i % 2 == 0 ? 1.0 : -1.0;
+    r.kt_Ns2 = 3.1e-6 * (1.0 + 0.1 * i);
+    r.kd_Nms2 = 7.5e-8 * (1.0 + 0.05 * i);
+  }
+  for (const double w_scale : {0.0, 1.0, 731.3}) {
+    RotorSpeeds w(rotors.count, 0.0);
+    for (int i = 0; i < rotors.count; ++i) w[i] = i == 2 ? 0.0 : w_scale * (1.0 + 0.37 * i);
+    RotorLoads want;
+    for (int i = 0; i < rotors.count; ++i) {
+      const Eigen::Vector3d F_B(0.0, 0.0, RotorThrustN(rotors[i], w[i]));
+      want.f_B += F_B;
+      want.tau_B += rotors[i].p_BR_B.cross(F_B);
+      want.tau_B.z() += RotorDragTorqueNm(rotors[i], w[i]);
+    }
+    const RotorLoads got = SumRotorLoads(rotors, w);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_TRUE(test::SameBits(got.f_B[k], want.f_B[k])) << "f_B " << k << " at scale " << w_scale;
+      EXPECT_TRUE(test::SameBits(got.tau_B[k], want.tau_B[k])) << "tau_B " << k << " at scale " << w_scale;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace xquad

@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <complex>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -65,6 +66,9 @@ class RecordingSink final : public LogSink {
 inline nlohmann::ordered_json Resolved(const Scenario& s) { return ScenarioToJson(s); }
 
 /// Rotor speeds from a list, w1 first [rad/s].
+/// Whether two doubles are the same bits (so +0 and -0 differ, and a NaN equals itself).
+inline bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
 inline RotorSpeeds Speeds(std::initializer_list<double> w) {
   RotorSpeeds s(static_cast<int>(w.size()), 0.0);
   int i = 0;

@@ -11,7 +11,8 @@
 
 namespace xquad {
 
-SampleStore::SampleStore(size_t block_samples) : block_(std::max<size_t>(block_samples, 1)) {}
+SampleStore::SampleStore(size_t block_samples)
+    : block_size_(std::max<size_t>(block_samples, 1)), block_(new double[block_size_]) {}
 
 SampleStore::~SampleStore() {
   if (file_ != nullptr) std::fclose(file_);
@@ -21,9 +22,9 @@ void SampleStore::Spill() {
   if (file_ == nullptr) {
     file_ = std::tmpfile();  // removed by the system when closed, or when the process ends
     if (file_ == nullptr) throw EnvironmentError(std::string("metrics: no temporary file: ") + std::strerror(errno));
-    read_.resize(block_.size());
+    read_.reset(new double[block_size_]);
   }
-  if (std::fwrite(block_.data(), sizeof(double), used_, file_) != used_) {
+  if (std::fwrite(block_.get(), sizeof(double), used_, file_) != used_) {
     throw EnvironmentError(std::string("metrics: cannot write the temporary file: ") + std::strerror(errno));
   }
   spilled_ += static_cast<long long>(used_);

@@ -46,11 +46,13 @@ class SampleStore {
   void Spill();
   void ReadBlock(long long first, size_t count, double* out);
 
-  std::vector<double> block_;
+  // Not zero-filled: only block_[0, used_) is ever read, and a run writes each sample before that.
+  size_t block_size_;
+  std::unique_ptr<double[]> block_;
   size_t used_ = 0;
   long long spilled_ = 0;  // samples already in file_
   std::FILE* file_ = nullptr;
-  std::vector<double> read_;  // a block read back from file_
+  std::unique_ptr<double[]> read_;  // a block read back from file_
 };
 
 /// The metrics of one axis, fed one error sample per physics step.
@@ -84,7 +86,7 @@ AxisMetrics ComputeAxisMetrics(const std::vector<double>& e_rad, double dt_s, do
 
 // Inline: three calls every physics step.
 inline void SampleStore::Append(double v) {
-  if (used_ == block_.size()) Spill();
+  if (used_ == block_size_) Spill();
   block_[used_++] = v;
 }
 
@@ -106,9 +108,9 @@ long long SampleStore::FindLast(Pred&& pred) {
     if (pred(block_[i])) return spilled_ + static_cast<long long>(i);
   }
   for (long long end = spilled_; end > 0;) {
-    const size_t count = static_cast<size_t>(std::min<long long>(end, static_cast<long long>(block_.size())));
+    const size_t count = static_cast<size_t>(std::min<long long>(end, static_cast<long long>(block_size_)));
     const long long first = end - static_cast<long long>(count);
-    ReadBlock(first, count, read_.data());
+    ReadBlock(first, count, read_.get());
     for (size_t i = count; i-- > 0;) {
       if (pred(read_[i])) return first + static_cast<long long>(i);
     }

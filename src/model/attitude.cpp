@@ -19,9 +19,7 @@ Euler EulerFromRotation(const Eigen::Matrix3d& R) {
   return e;
 }
 
-double WrapAngle(double a) {
-  // Already in (-π, π]: remainder would return it unchanged, at the cost of a library call every step.
-  if (a > -M_PI && a <= M_PI) return a;
+double WrapAngleSlow(double a) {
   // remainder gives [-π, π]; move -π to +π for the half-open interval.
   double w = std::remainder(a, 2.0 * M_PI);
   if (w <= -M_PI) w += 2.0 * M_PI;

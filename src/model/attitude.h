@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cmath>
 
 namespace xquad {
 
@@ -19,7 +20,11 @@ Eigen::Quaterniond QuaternionFromEuler(const Euler& e);
 /// ZYX Euler angles of R_WB.
 Euler EulerFromRotation(const Eigen::Matrix3d& R_WB);
 
-/// An angle wrapped to (-π, π] [rad].
-double WrapAngle(double a_rad);
+/// WrapAngle for an angle outside (-π, π].
+double WrapAngleSlow(double a_rad);
+
+/// An angle wrapped to (-π, π] [rad]. Inline: called three times a step, nearly always on an angle already in
+/// range, which remainder would return unchanged at the cost of a library call.
+inline double WrapAngle(double a_rad) { return a_rad > -M_PI && a_rad <= M_PI ? a_rad : WrapAngleSlow(a_rad); }
 
 }  // namespace xquad

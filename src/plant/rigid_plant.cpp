@@ -16,14 +16,12 @@ struct Derivative {
 };
 
 // x + h·d, the quaternion left unnormalised (RK4 stages are not rotations). Locked, ṗ and v̇ are zero and no stage
-// reads p or v: they are carried over, and Step adds the zero once (x + h·0 is x, but -0 becomes +0).
+// reads p or v: they are left at zero, and Step puts back the step's start plus the zero once (x + h·0 is x, but
+// -0 becomes +0). Inlined, so that a chain of advances keeps its values in registers.
 template <bool kLocked>
-RigidState Advance(const RigidState& x, const Derivative& d, double h) {
+[[gnu::always_inline]] inline RigidState Advance(const RigidState& x, const Derivative& d, double h) {
   RigidState y;
-  if constexpr (kLocked) {
-    y.p_WB_W = x.p_WB_W;
-    y.v_WB_W = x.v_WB_W;
-  } else {
+  if constexpr (!kLocked) {
     y.p_WB_W = x.p_WB_W + h * d.p_dot;
     y.v_WB_W = x.v_WB_W + h * d.v_dot;
   }
@@ -86,12 +84,13 @@ void RigidPlant::Step(const PlantInput& in, double dt_s) {
   const Composite* composite = composite_ ? &body_ : nullptr;
   if (translation_ == Translation::kLocked) {
     const auto f = [&](const RigidState& x) { return Evaluate<true>(airframe_, rotor, in.loads, x, composite); };
-    state_ = Rk4Step(state_, dt_s, f, Advance<true>);
-    state_.p_WB_W.array() += 0.0;  // what the four advances by h·0 gave: the same value, -0 as +0
-    state_.v_WB_W.array() += 0.0;
+    const Eigen::Vector3d p_WB_W = state_.p_WB_W, v_WB_W = state_.v_WB_W;
+    state_ = Rk4Step(state_, dt_s, f, [](const RigidState& x, const Derivative& d, double h) { return Advance<true>(x, d, h); });
+    state_.p_WB_W = p_WB_W.array() + 0.0;  // what four advances by h·0 give: the same value, -0 as +0
+    state_.v_WB_W = v_WB_W.array() + 0.0;
   } else {
     const auto f = [&](const RigidState& x) { return Evaluate<false>(airframe_, rotor, in.loads, x, composite); };
-    state_ = Rk4Step(state_, dt_s, f, Advance<false>);
+    state_ = Rk4Step(state_, dt_s, f, [](const RigidState& x, const Derivative& d, double h) { return Advance<false>(x, d, h); });
   }
   state_.q_WB.normalize();
   if (composite_) airframe_state_ = AirframeState(state_, body_.p_BC_B);

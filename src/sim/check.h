@@ -17,10 +17,16 @@ inline constexpr double kDivergedRateRadps = 1000.0;
 /// Bullet caps a step's rotation at π/4 (ANGULAR_MOTION_THRESHOLD); no plant's step means much beyond it [rad].
 inline constexpr double kMaxRotationPerStepRad = M_PI / 4.0;
 
+/// Whether all thirteen numbers of the state are finite. 0·x is ±0 for a finite x and NaN for ±inf or NaN, so a
+/// sum of those products is 0 exactly when every x is finite: one test, not thirteen.
+inline bool StateIsFinite(const RigidState& x) {
+  return (0.0 * x.p_WB_W + 0.0 * x.v_WB_W + 0.0 * x.w_WB_B).sum() + (0.0 * x.q_WB.coeffs()).sum() == 0.0;
+}
+
 /// Whether the state is sound for a step of dt_s: finite, no rate above the limit, the step fine enough.
 inline bool StateHolds(const RigidState& x, double dt_s) {
-  return x.p_WB_W.allFinite() && x.v_WB_W.allFinite() && x.q_WB.coeffs().allFinite() && x.w_WB_B.allFinite() &&
-         x.w_WB_B.cwiseAbs().maxCoeff() <= kDivergedRateRadps && x.w_WB_B.norm() * dt_s < kMaxRotationPerStepRad;
+  return StateIsFinite(x) && x.w_WB_B.cwiseAbs().maxCoeff() <= kDivergedRateRadps &&
+         x.w_WB_B.norm() * dt_s < kMaxRotationPerStepRad;
 }
 
 /// What is wrong with a state that does not hold, at t_s.

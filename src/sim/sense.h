@@ -16,8 +16,9 @@ class Sensors {
  public:
   /// `seed`: the gyro noise's stream (the scenario's seed).
   Sensors(const SensorsConfig& c, std::uint64_t seed);
-  /// The measurement of true state `x`, whose attitude is `att`.
-  Measurement Measure(const RigidState& x, const Euler& att);
+  /// Writes into `m` the measurement of true state `x`, whose attitude is `att` (in place: the step loop keeps
+  /// one ControlInput, and a copy of the whole measurement every step costs more than the sensor model).
+  void Measure(const RigidState& x, const Euler& att, Measurement* m);
 
  private:
   double noise_radps_;

@@ -143,7 +143,7 @@ RunResult Simulate(const Scenario& s, LogSink* sink, const std::atomic<int>* sto
     to_control = control_now ? control_period - 1 : to_control - 1;
     if (control_now && k < n_steps) {
       ci.t_s = t;
-      ci.measured = sensors.Measure(x, att);
+      sensors.Measure(x, att, &ci.measured);
       ci.reference = ref;
       ci.w_applied_prev_radps = input.w_radps;
       u = &controller->Update(ci);
