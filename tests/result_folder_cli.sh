@@ -199,12 +199,18 @@ case "$check" in
     # The base named relatively, through a link: run from $work, resumed from / with the sweep's full path.
     ln -s "$SCENARIOS/paper" "$work/paper" && sweep_file "$work/s.yaml" && sed -i "s|^base: .*|base: paper/constant.yaml|" "$work/s.yaml"
     (cd "$work" && XQUAD_TEST_KILL_AT=journaled:1 "$xquad" sweep s.yaml --out out 2>/dev/null); [ $? -eq 137 ] || fail "kill"
-    # Another build (the same program with one byte more) refuses to resume it.
-    cp "$xquad" "$work/xquad2" && printf 'x' >> "$work/xquad2"
-    (cd / && XQUAD_DATA_DIR="$SCENARIOS/.." "$work/xquad2" sweep "$work/s.yaml" --out "$work/out" --resume 2>"$work/err"); rc=$?
-    [ $rc -eq 2 ] || fail "another build: exit $rc, want 2: $(cat "$work/err")"
-    grep -q "^error: --resume: $work/out: the sweep changed since its interrupted run (another xquad build ran it" "$work/err" ||
-      fail "message: $(cat "$work/err")"
+    # Another build refuses to resume it: the same program under another build ID (what a relink writes), and one
+    # with no ID at all, which is known by its file's hash instead.
+    cp "$xquad" "$work/xquad2" && cp "$xquad" "$work/xquad3"
+    printf '\004\000\000\000\024\000\000\000\003\000\000\000GNU\000xxxxxxxxxxxxxxxxxxxx' >"$work/id"  # 20 bytes of 'x'
+    objcopy --update-section .note.gnu.build-id="$work/id" "$work/xquad2" || fail "objcopy: another build ID"
+    objcopy --remove-section .note.gnu.build-id "$work/xquad3" || fail "objcopy: no build ID"
+    for other in xquad2 xquad3; do
+      (cd / && XQUAD_DATA_DIR="$SCENARIOS/.." "$work/$other" sweep "$work/s.yaml" --out "$work/out" --resume 2>"$work/err"); rc=$?
+      [ $rc -eq 2 ] || fail "$other: exit $rc, want 2: $(cat "$work/err")"
+      grep -q "^error: --resume: $work/out: the sweep changed since its interrupted run (another xquad build ran it" "$work/err" ||
+        fail "$other: message: $(cat "$work/err")"
+    done
     (cd / && "$xquad" sweep "$work/s.yaml" --out "$work/out" --resume 2>"$work/err") || fail "resume from /: $(cat "$work/err")"
     grep -q "1 cases finished before" "$work/err" || fail "$(cat "$work/err")"
     ;;

@@ -1,6 +1,7 @@
 #include "sweep/sweep.h"
 
-#include <dlfcn.h>
+#include <elf.h>
+#include <link.h>
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
@@ -10,6 +11,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -104,17 +106,62 @@ std::string FileHash(const std::string& path) {
   return fmt::format("{:016x}", h);
 }
 
-// The version and which build of it: hashes of the running executable and of the library that holds this
-// code. A rebuilt xquad may give other numbers (the version string stays the same across rebuilds), so a
-// sweep resumed by another build would mix two programs' results.
-std::string BuildIdentity() {
-  Dl_info info{};
-  const std::string library =
-      ::dladdr(reinterpret_cast<void*>(&FileHash), &info) != 0 && info.dli_fname != nullptr ? info.dli_fname : "";
-  std::string id = fmt::format("{} build {}", kVersion, FileHash("/proc/self/exe"));
-  if (!library.empty() && fs::weakly_canonical(library) != fs::weakly_canonical("/proc/self/exe")) {
-    id += "+" + FileHash(library);
+// The GNU build ID note of a loaded object (the linker's hash of what it linked), in hex; empty without one.
+std::string NoteBuildId(const dl_phdr_info& info) {
+  for (int i = 0; i < info.dlpi_phnum; ++i) {
+    const ElfW(Phdr)& ph = info.dlpi_phdr[i];
+    if (ph.p_type != PT_NOTE) continue;
+    const char* p = reinterpret_cast<const char*>(info.dlpi_addr + ph.p_vaddr);
+    const char* const end = p + ph.p_memsz;
+    while (p + sizeof(ElfW(Nhdr)) <= end) {
+      const auto* n = reinterpret_cast<const ElfW(Nhdr)*>(p);
+      const char* name = p + sizeof *n;
+      const char* desc = name + ((n->n_namesz + 3) & ~3u);  // name and desc are padded to 4 bytes
+      if (desc + n->n_descsz > end) break;
+      if (n->n_type == NT_GNU_BUILD_ID && n->n_namesz == 4 && std::memcmp(name, "GNU", 4) == 0) {
+        std::string id;
+        for (ElfW(Word) k = 0; k < n->n_descsz; ++k) id += fmt::format("{:02x}", static_cast<unsigned char>(desc[k]));
+        return id;
+      }
+      p = desc + ((n->n_descsz + 3) & ~3u);
+    }
   }
+  return "";
+}
+
+// The version and which build of it: the build IDs of the running executable and of the library that holds this
+// code, or hashes of their files where one has no ID. A rebuilt xquad may give other numbers (the version string
+// stays the same across rebuilds), so a sweep resumed by another build would mix two programs' results. The IDs
+// are read from memory: hashing the files costs milliseconds at every sweep's start.
+std::string BuildIdentity() {
+  struct Found {
+    std::uintptr_t here;
+    std::string exe, exe_path, lib, lib_path;
+    bool first = true, same = false;
+  } f{reinterpret_cast<std::uintptr_t>(&NoteBuildId), {}, {}, {}, {}};
+  ::dl_iterate_phdr(
+      [](dl_phdr_info* info, size_t, void* data) {
+        auto* found = static_cast<Found*>(data);
+        const bool exe = found->first;  // the executable is listed first
+        found->first = false;
+        bool holds = false;
+        for (int i = 0; i < info->dlpi_phnum; ++i) {
+          const ElfW(Phdr)& ph = info->dlpi_phdr[i];
+          const std::uintptr_t start = info->dlpi_addr + ph.p_vaddr;
+          holds = holds || (ph.p_type == PT_LOAD && found->here >= start && found->here < start + ph.p_memsz);
+        }
+        if (exe) found->exe = NoteBuildId(*info);
+        if (holds) {
+          found->same = exe;
+          found->lib = NoteBuildId(*info);
+          found->lib_path = info->dlpi_name != nullptr ? info->dlpi_name : "";
+        }
+        return holds ? 1 : 0;
+      },
+      &f);
+  const std::string exe = f.exe.empty() ? FileHash("/proc/self/exe") : f.exe;
+  std::string id = fmt::format("{} build {}", kVersion, exe);
+  if (!f.same) id += "+" + (f.lib.empty() ? FileHash(f.lib_path) : f.lib);
   return id;
 }
 
