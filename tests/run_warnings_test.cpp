@@ -92,6 +92,40 @@ TEST(RunWarnings, ASpeedLimitBelowTheModelsHoverOnly) {
                     HasSubstr(fmt::format("{:.1f} rad/s", model_hover)), HasSubstr("every step saturates")));
 }
 
+// A disturbance event set at or after the run's end never happens in it: warned about at the line that sets it.
+TEST(RunWarnings, EventsAtOrAfterTheEndAreWarnedAboutAtTheirLine) {
+  const auto load = [](const std::string& file, const std::vector<Override>& sets) {
+    return LoadScenario(test::kSourceDir + "/scenarios/" + file, sets);
+  };
+  // dropped.yaml releases its payload at drop_s 5 (line 18, column 13).
+  const Scenario at_end = load("payload/dropped.yaml", {{"duration_s", "5"}});
+  ASSERT_EQ(at_end.warnings.size(), 1u);
+  EXPECT_THAT(at_end.warnings[0],
+              AllOf(HasSubstr("payload/dropped.yaml:18:13: disturbances.0.drop_s: 5 s is not before the run's end "
+                              "(duration_s 5 s)"),
+                    HasSubstr("carried all run")));
+  // ... and the run is the one that never drops it, bit for bit.
+  const Scenario carried = load("payload/dropped.yaml", {{"duration_s", "5"}, {"disturbances.0.drop_s", "-1"}});
+  EXPECT_TRUE(carried.warnings.empty());
+  const RunResult a = Simulate(at_end, nullptr), b = Simulate(carried, nullptr);
+  EXPECT_TRUE(test::SameBits(a.roll.rms_error_rad, b.roll.rms_error_rad));
+  ASSERT_TRUE(a.position_rms_error_m && b.position_rms_error_m);  // translation is free
+  EXPECT_TRUE(test::SameBits(*a.position_rms_error_m, *b.position_rms_error_m));
+  EXPECT_TRUE(load("payload/dropped.yaml", {{"duration_s", "5.001"}}).warnings.empty());
+
+  const Scenario gust = load("wind/gust.yaml", {{"duration_s", "2"}});  // its gust starts at 2 s
+  ASSERT_EQ(gust.warnings.size(), 1u);
+  EXPECT_THAT(gust.warnings[0], AllOf(HasSubstr("disturbances.0.gust.start_s: 2 s"), HasSubstr("never reaches")));
+  EXPECT_TRUE(load("wind/gust.yaml", {{"duration_s", "2"}, {"disturbances.0.gust.amplitude_mps", "0"}})
+                  .warnings.empty());  // no gust to miss
+
+  const Scenario pulse = load("pulse/position_pd_free.yaml", {{"duration_s", "1"}});  // a pulse at 2 s
+  ASSERT_EQ(pulse.warnings.size(), 1u);
+  EXPECT_THAT(pulse.warnings[0], AllOf(HasSubstr("disturbance.start_s: 2 s"), HasSubstr("the pulse never starts")));
+  // start_s means nothing to a sine: not warned about.
+  EXPECT_TRUE(PaperScenario("sine", {{"duration_s", "1"}, {"disturbance.start_s", "3"}}).warnings.empty());
+}
+
 TEST(RunWarnings, SaturationOnHalfTheStepsOrLessIsNotWarnedAbout) {
   RunResult r;
   r.steps = 1000;

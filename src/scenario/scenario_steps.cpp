@@ -326,8 +326,35 @@ void Validate(const Scenario& s, const Decoder& d) {
   ValidatePlantForDisturbances(s, d);
 }
 
+// A disturbance's event set at or after the run's end: a pulse that never starts, a payload never dropped, a gust
+// that never arrives. Only a time the file (or --set) gives is warned about, at its own line.
+void WarnAboutEventsAfterTheEnd(const YamlTree& tree, Scenario* s) {
+  for (size_t i = 0; i < s->disturbances.size(); ++i) {
+    const DisturbanceSpec& d = s->disturbances[i];
+    const std::string entry = s->disturbance_shorthand ? "disturbance" : fmt::format("disturbances.{}", i);
+    const Json j = d.params->ToJson();
+    const auto warn = [&](const std::string& key, const Json& time_s, const char* what) {
+      const std::string path = entry + "." + key;
+      const YAML::Node n = tree.Find(path);
+      if (!n.IsDefined() || !time_s.is_number() || time_s.get<double>() < s->duration_s) return;
+      s->warnings.push_back(fmt::format("{}: {}: {} s is not before the run's end (duration_s {} s): {}",
+                                        tree.WhereAt(path, n.Mark()), path, time_s.get<double>(), s->duration_s,
+                                        what));
+    };
+    if ((d.type == "point_force" || d.type == "torque") && j.value("waveform", "") == "pulse") {
+      warn("start_s", j.value("start_s", Json()), "the pulse never starts");
+    } else if (d.type == "payload") {
+      warn("drop_s", j.value("drop_s", Json()), "the payload is carried all run (a negative drop_s says so)");
+    } else if (d.type == "wind" && j.contains("gust") && j["gust"].is_object() &&
+               j["gust"].value("amplitude_mps", 0.0) != 0.0) {
+      warn("gust.start_s", j["gust"].value("start_s", Json()), "the gust never reaches the vehicle");
+    }
+  }
+}
+
 // Settings that are valid but defeat themselves: warned about, not refused (a study may want them).
 void WarnAboutSettings(const YamlTree& tree, Scenario* s) {
+  WarnAboutEventsAfterTheEnd(tree, s);
   const double w_max_radps = s->model.w_max_radps;
   if (w_max_radps <= 0.0) return;
   const std::string where = tree.Where("model.w_max_radps");
