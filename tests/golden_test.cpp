@@ -60,6 +60,14 @@ std::vector<GoldenCase> Cases() {
       {"sine_rigid_torque", sine, {"physics.plant=rigid", "controller.type=pd_afc", "controller.afc.form=torque"}});
   cases.push_back({"sine_free_pd", sine, {"physics.translation=free", "initial.pitch_rad=0.05"}});
   cases.push_back(
+      {"sine_rigid_free_pd", sine, {"physics.plant=rigid", "physics.translation=free", "initial.pitch_rad=0.05"}});
+  // A composite body (the payload's offset mass) on the rigid plant, free and locked, released at 5 s.
+  const std::string dropped = "scenarios/payload/dropped.yaml";
+  cases.push_back({"payload_dropped_rigid_free", dropped, {"physics.plant=rigid", "duration_s=8"}});
+  cases.push_back({"payload_dropped_rigid_locked",
+                   dropped,
+                   {"physics.plant=rigid", "physics.translation=locked", "duration_s=8"}});
+  cases.push_back(
       {"sine_noisy_paper_afc",
        sine,
        {"controller.type=pd_afc", "sensors.gyro_noise_radps=0.01", "sensors.gyro_bias_radps=[0.001,0,0]", "seed=7"}});

@@ -199,6 +199,14 @@ case "$check" in
     # The base named relatively, through a link: run from $work, resumed from / with the sweep's full path.
     ln -s "$SCENARIOS/paper" "$work/paper" && sweep_file "$work/s.yaml" && sed -i "s|^base: .*|base: paper/constant.yaml|" "$work/s.yaml"
     (cd "$work" && XQUAD_TEST_KILL_AT=journaled:1 "$xquad" sweep s.yaml --out out 2>/dev/null); [ $? -eq 137 ] || fail "kill"
+    # The build is named by the linker's build IDs of the executable and of libxquad, read from the loaded objects.
+    journal="$work/.out.sweep-staging/sweep-journal.jsonl"
+    lib=$(ldd "$xquad" | awk '/libxquad/ {print $3}')
+    for object in "$xquad" "$lib"; do
+      id=$(readelf -n "$object" | awk '/Build ID:/ {print $3}')
+      [ -n "$id" ] && grep -q "\"version\":\"[^\"]*$id" "$journal" ||
+        fail "the journal does not name $object's build ID '$id': $(head -c 300 "$journal")"
+    done
     # Another build refuses to resume it: the same program under another build ID (what a relink writes), and one
     # with no ID at all, which is known by its file's hash instead.
     cp "$xquad" "$work/xquad2" && cp "$xquad" "$work/xquad3"
@@ -213,6 +221,14 @@ case "$check" in
     done
     (cd / && "$xquad" sweep "$work/s.yaml" --out "$work/out" --resume 2>"$work/err") || fail "resume from /: $(cat "$work/err")"
     grep -q "1 cases finished before" "$work/err" || fail "$(cat "$work/err")"
+    # Without a build ID the file's hash tells builds apart: an identical copy resumes, a copy one byte longer does not.
+    cp "$work/xquad3" "$work/xquad4" && cp "$work/xquad3" "$work/xquad5" && printf 'x' >>"$work/xquad5"
+    export XQUAD_DATA_DIR="$SCENARIOS/.."
+    (cd "$work" && XQUAD_TEST_KILL_AT=journaled:1 "$work/xquad3" sweep s.yaml --out noid 2>/dev/null); [ $? -eq 137 ] || fail "kill (no ID)"
+    (cd "$work" && "$work/xquad5" sweep s.yaml --out noid --resume 2>"$work/err"); rc=$?
+    [ $rc -eq 2 ] && grep -q "another xquad build ran it" "$work/err" || fail "no ID, other file: exit $rc: $(cat "$work/err")"
+    (cd "$work" && "$work/xquad4" sweep s.yaml --out noid --resume 2>"$work/err") || fail "no ID, same file: $(cat "$work/err")"
+    grep -q "1 cases finished before" "$work/err" || fail "no ID, same file: $(cat "$work/err")"
     ;;
   sweep_resume_refuses_a_changed_sweep)
     sweep_file "$work/s.yaml"

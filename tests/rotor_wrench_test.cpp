@@ -87,8 +87,8 @@ TEST(RotorWrench, BodyDisturbanceIgnoresAttitude) {
 // rotor plane (p_z ≠ 0), on an axis (p_x or p_y = 0, where a product is ±0), stopped rotors and both spins.
 TEST(RotorWrench, SumMatchesTheFullCrossProductBitForBit) {
   RotorSet rotors;
-  const double p[][3] = {{0.19, 0.19, 0.02}, {-0.2, 0.0, -0.03}, {0.0, -0.25, 0.0}, {-0.0, 0.21, 0.01},
-                         {-0.17, -0.23, 0.0}, {0.3, -0.0, -0.05}};
+  const double p[][3] = {{0.19, 0.19, 0.02}, {-0.2, 0.0, -0.03},  {0.0, -0.25, 0.0},
+                         {-0.0, 0.21, 0.01}, {-0.17, -0.23, 0.0}, {0.3, -0.0, -0.05}};
   rotors.count = 6;
   for (int i = 0; i < rotors.count; ++i) {
     Rotor& r = rotors.rotor[static_cast<size_t>(i)];

@@ -65,10 +65,10 @@ class RecordingSink final : public LogSink {
 /// The resolved scenario as JSON: how a test reads the decoded config of a registry section.
 inline nlohmann::ordered_json Resolved(const Scenario& s) { return ScenarioToJson(s); }
 
-/// Rotor speeds from a list, w1 first [rad/s].
 /// Whether two doubles are the same bits (so +0 and -0 differ, and a NaN equals itself).
 inline bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
+/// Rotor speeds from a list, w1 first [rad/s].
 inline RotorSpeeds Speeds(std::initializer_list<double> w) {
   RotorSpeeds s(static_cast<int>(w.size()), 0.0);
   int i = 0;

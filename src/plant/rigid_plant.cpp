@@ -30,6 +30,12 @@ template <bool kLocked>
   return y;
 }
 
+// Advance as a type of its own: passed as a function pointer, it was not inlined.
+template <bool kLocked>
+struct Advancer {
+  RigidState operator()(const RigidState& x, const Derivative& d, double h) const { return Advance<kLocked>(x, d, h); }
+};
+
 // Newton-Euler of a composite body about its centre of mass C, with the full inertia tensor, in the airframe's
 // axes: the loads (about B) are moved to C, and the weight acts at C.
 Derivative EvaluateComposite(const RigidPlant::Composite& c, double g_mps2, bool locked, const BodyLoads& loads,
@@ -85,12 +91,12 @@ void RigidPlant::Step(const PlantInput& in, double dt_s) {
   if (translation_ == Translation::kLocked) {
     const auto f = [&](const RigidState& x) { return Evaluate<true>(airframe_, rotor, in.loads, x, composite); };
     const Eigen::Vector3d p_WB_W = state_.p_WB_W, v_WB_W = state_.v_WB_W;
-    state_ = Rk4Step(state_, dt_s, f, [](const RigidState& x, const Derivative& d, double h) { return Advance<true>(x, d, h); });
+    state_ = Rk4Step(state_, dt_s, f, Advancer<true>{});
     state_.p_WB_W = p_WB_W.array() + 0.0;  // what four advances by h·0 give: the same value, -0 as +0
     state_.v_WB_W = v_WB_W.array() + 0.0;
   } else {
     const auto f = [&](const RigidState& x) { return Evaluate<false>(airframe_, rotor, in.loads, x, composite); };
-    state_ = Rk4Step(state_, dt_s, f, [](const RigidState& x, const Derivative& d, double h) { return Advance<false>(x, d, h); });
+    state_ = Rk4Step(state_, dt_s, f, Advancer<false>{});
   }
   state_.q_WB.normalize();
   if (composite_) airframe_state_ = AirframeState(state_, body_.p_BC_B);

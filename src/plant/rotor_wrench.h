@@ -32,7 +32,8 @@ RotorLoads SumRotorLoads(const RotorSet& rotors, const RotorSpeeds& w_radps);
 
 /// The torque of the rotor loads (from SumRotorLoads) and of the disturbance loads at attitude R_WB, about the
 /// centre of mass, body axes: τ_rotors + Σ p_B × (R_WBᵀ F_W) + Σ τ_B [N m].
-[[gnu::always_inline]] inline Eigen::Vector3d TotalTorque_B(const RotorLoads& rotor, const Loads& loads, const Eigen::Matrix3d& R_WB) {
+[[gnu::always_inline]] inline Eigen::Vector3d TotalTorque_B(const RotorLoads& rotor, const Loads& loads,
+                                                            const Eigen::Matrix3d& R_WB) {
   Eigen::Vector3d tau_B = rotor.tau_B;
   for (int i = 0; i < loads.force_count; ++i) {
     const PointForce& f = loads.force[static_cast<size_t>(i)];

@@ -338,8 +338,7 @@ void WarnAboutEventsAfterTheEnd(const YamlTree& tree, Scenario* s) {
       const YAML::Node n = tree.Find(path);
       if (!n.IsDefined() || !time_s.is_number() || time_s.get<double>() < s->duration_s) return;
       s->warnings.push_back(fmt::format("{}: {}: {} s is not before the run's end (duration_s {} s): {}",
-                                        tree.WhereAt(path, n.Mark()), path, time_s.get<double>(), s->duration_s,
-                                        what));
+                                        tree.WhereAt(path, n.Mark()), path, time_s.get<double>(), s->duration_s, what));
     };
     if ((d.type == "point_force" || d.type == "torque") && j.value("waveform", "") == "pulse") {
       warn("start_s", j.value("start_s", Json()), "the pulse never starts");

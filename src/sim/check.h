@@ -17,6 +17,10 @@ inline constexpr double kDivergedRateRadps = 1000.0;
 /// Bullet caps a step's rotation at π/4 (ANGULAR_MOTION_THRESHOLD); no plant's step means much beyond it [rad].
 inline constexpr double kMaxRotationPerStepRad = M_PI / 4.0;
 
+#if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__)
+#error "xquad's divergence check needs IEEE semantics: no -ffast-math or -ffinite-math-only"
+#endif
+
 /// Whether all thirteen numbers of the state are finite. 0·x is ±0 for a finite x and NaN for ±inf or NaN, so a
 /// sum of those products is 0 exactly when every x is finite: one test, not thirteen.
 inline bool StateIsFinite(const RigidState& x) {

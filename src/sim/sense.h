@@ -17,7 +17,7 @@ class Sensors {
   /// `seed`: the gyro noise's stream (the scenario's seed).
   Sensors(const SensorsConfig& c, std::uint64_t seed);
   /// Writes into `m` the measurement of true state `x`, whose attitude is `att` (in place: the step loop keeps
-  /// one ControlInput, and a copy of the whole measurement every step costs more than the sensor model).
+  /// one ControlInput, and no copy of the measurement is made per update).
   void Measure(const RigidState& x, const Euler& att, Measurement* m);
 
  private:

@@ -102,7 +102,7 @@ RunResult Simulate(const Scenario& s, LogSink* sink, const std::atomic<int>* sto
   RunResult result;
   result.hover_speed_radps = HoverSpeedRadps(s.model);
   // Sample blocks no longer than the run (samples t = 0 .. n dt): a short run, one case of a sweep, then does not
-  // clear a default-sized block it never fills.
+  // reserve a default-sized block it never fills.
   const size_t block = static_cast<size_t>(std::min<long long>(n_steps + 1, kDefaultSampleBlock));
   AxisMetricsAccumulator m_roll(dt, s.metrics.band_rad, block), m_pitch(dt, s.metrics.band_rad, block),
       m_yaw(dt, s.metrics.band_rad, block);

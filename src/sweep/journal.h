@@ -19,7 +19,7 @@ namespace xquad {
 /// What a resumed sweep must share with the interrupted one; each part compared on its own, so that a
 /// refusal can say which changed.
 struct SweepIdentity {
-  std::string version;    ///< the program's version and build (hashes of its executable and library)
+  std::string version;    ///< the program's version and build (the build IDs of its executable and library)
   std::string base;       ///< the base scenario's path
   std::string set;        ///< the `set` overrides, "key=value" joined by "; "
   std::string grid;       ///< the grid, "key=[v, ...]" joined by "; "

@@ -1,8 +1,8 @@
 #include "sweep/sweep.h"
 
 #include <elf.h>
-#include <link.h>
 #include <fmt/format.h>
+#include <link.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -15,8 +15,8 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <utility>
 
@@ -29,8 +29,8 @@
 #include "scenario/scenario_variants.h"
 #include "sim/parallel_for.h"
 #include "sweep/journal.h"
-#include "xquad/version.h"
 #include "sweep/sweep_plot.h"
+#include "xquad/version.h"
 
 namespace xquad {
 namespace {
@@ -111,19 +111,25 @@ std::string NoteBuildId(const dl_phdr_info& info) {
   for (int i = 0; i < info.dlpi_phnum; ++i) {
     const ElfW(Phdr)& ph = info.dlpi_phdr[i];
     if (ph.p_type != PT_NOTE) continue;
+    // Name and desc are padded to the segment's alignment: 4, or 8 in a segment of 8-aligned notes (as ld.so reads
+    // them). Sizes are compared with what is left of the segment, never by forming a pointer past it.
+    const size_t align = ph.p_align == 8 ? 8 : 4;
+    const auto pad = [align](size_t n) { return (n + align - 1) & ~(align - 1); };
     const char* p = reinterpret_cast<const char*>(info.dlpi_addr + ph.p_vaddr);
-    const char* const end = p + ph.p_memsz;
-    while (p + sizeof(ElfW(Nhdr)) <= end) {
+    size_t left = ph.p_memsz;
+    while (left >= sizeof(ElfW(Nhdr))) {
       const auto* n = reinterpret_cast<const ElfW(Nhdr)*>(p);
+      const size_t name_size = pad(n->n_namesz), desc_size = pad(n->n_descsz);
+      if (left - sizeof *n < name_size || left - sizeof *n - name_size < desc_size) break;
       const char* name = p + sizeof *n;
-      const char* desc = name + ((n->n_namesz + 3) & ~3u);  // name and desc are padded to 4 bytes
-      if (desc + n->n_descsz > end) break;
+      const char* desc = name + name_size;
       if (n->n_type == NT_GNU_BUILD_ID && n->n_namesz == 4 && std::memcmp(name, "GNU", 4) == 0) {
         std::string id;
         for (ElfW(Word) k = 0; k < n->n_descsz; ++k) id += fmt::format("{:02x}", static_cast<unsigned char>(desc[k]));
         return id;
       }
-      p = desc + ((n->n_descsz + 3) & ~3u);
+      p = desc + desc_size;
+      left -= sizeof *n + name_size + desc_size;
     }
   }
   return "";
@@ -136,13 +142,13 @@ std::string NoteBuildId(const dl_phdr_info& info) {
 std::string BuildIdentity() {
   struct Found {
     std::uintptr_t here;
-    std::string exe, exe_path, lib, lib_path;
+    std::string exe, lib, lib_path;
     bool first = true, same = false;
-  } f{reinterpret_cast<std::uintptr_t>(&NoteBuildId), {}, {}, {}, {}};
+  } f{reinterpret_cast<std::uintptr_t>(&NoteBuildId), {}, {}, {}};
   ::dl_iterate_phdr(
       [](dl_phdr_info* info, size_t, void* data) {
         auto* found = static_cast<Found*>(data);
-        const bool exe = found->first;  // the executable is listed first
+        const bool exe = found->first;  // the executable is listed first (dl_iterate_phdr(3))
         found->first = false;
         bool holds = false;
         for (int i = 0; i < info->dlpi_phnum; ++i) {
